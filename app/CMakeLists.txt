@@ -1,0 +1,9 @@
+# The two executables: catenaria (GUI) and catenaria-cli (headless).
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.hpp)
+add_executable(catenaria-cli ${CLI_SOURCES})
+target_include_directories(catenaria-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(catenaria-cli PRIVATE catenaria_ui)
+
+add_executable(catenaria gui/main.cpp)
+target_link_libraries(catenaria PRIVATE catenaria_ui)

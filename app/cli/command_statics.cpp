@@ -1,0 +1,102 @@
+// catenaria-cli statics --case <name|file.json> [--json]
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cmath>
+#include <cstdio>
+
+#include "cli/case_loading.hpp"
+#include "cli/cli_args.hpp"
+#include "cli/commands.hpp"
+#include "model/validation.hpp"
+#include "statics/line_statics.hpp"
+
+namespace catenaria::cli {
+
+int commandStatics(int argc, char** argv) {
+    const Args a = parseArgs(argc, argv, 2, {"--json"}, {"--case", "--span", "--db"});
+    if (!a.has("--case"))
+        throw UsageError("statics needs --case <name|file.json>");
+    if (!a.positional.empty())
+        throw UsageError("unexpected argument " + a.positional.front());
+    const SimulationCase c = loadCase(a.option("--case"));
+    const auto st = statics::solveLineStatics(c);
+    const auto& cs = st.catenaries.front();
+    const int spans = static_cast<int>(c.catenaries.front().spans.size());
+    const int span = a.has("--span")
+                         ? static_cast<int>(parseNumber(a.option("--span"), "--span")) - 1
+                         : (spans - 1) / 2;
+    if (span < 0 || span >= spans)
+        throw InputError("--span: the catenary has spans 1 to " + std::to_string(spans) + ".");
+    const auto el = statics::contactWireElasticity(*cs.mesh, cs.matrices, span);
+
+    double maxErr = 0.0;
+    for (const auto& k : st.catenaries)
+        maxErr = std::max(maxErr, k.check.maxHeightError);
+    long nnzK = 0, nnzL = 0;
+    for (const auto& k : st.catenaries)
+        nnzK += k.nnzK, nnzL += k.nnzL;
+
+    if (a.flag("--json")) {
+        QJsonArray lengths, designed, solved;
+        for (const auto& k : st.catenaries)
+            for (std::size_t i = 0; i < k.design.droppers.size(); ++i) {
+                const auto& d = k.mesh->droppers()[i];
+                lengths.append(k.design.droppers[i].length);
+                designed.append(d.designHeight);
+                solved.append(
+                    k.check.solvedState[fem::fullIndex(d.node, fem::Wire::Contact, false)]);
+            }
+        QJsonArray curve;
+        for (std::size_t i = 0; i < el.x.size(); ++i)
+            curve.append(QJsonObject{{"x_m", el.x[i]}, {"mm_per_N", el.elasticity[i] * 1e3}});
+        QJsonObject o{{"case", QString::fromStdString(c.name)},
+                      {"dofs", st.dofs()},
+                      {"nnz_K", static_cast<double>(nnzK)},
+                      {"nnz_L", static_cast<double>(nnzL)},
+                      {"assembly_s", cs.assemblySeconds},
+                      {"factorization_s", cs.factorSeconds},
+                      {"max_height_error_m", maxErr},
+                      {"dropper_lengths_m", lengths},
+                      {"designed_heights_m", designed},
+                      {"solved_heights_m", solved},
+                      {"elasticity_span", span + 1},
+                      {"elasticity_mm_per_N",
+                       QJsonObject{{"midspan", el.atMidspan * 1e3},
+                                   {"support", el.atSupport * 1e3},
+                                   {"max", el.max * 1e3},
+                                   {"min", el.min * 1e3},
+                                   {"nonuniformity_percent", el.nonuniformity() * 100.0}}},
+                      {"elasticity_curve", curve}};
+        std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Indented).constData());
+        return kExitOk;
+    }
+    std::printf(
+        "Case %s: %d DOFs, nnz(K) = %ld, nnz(L) = %ld (assembly %.1f ms, factorization %.1f ms)\n",
+        c.name.c_str(), st.dofs(), nnzK, nnzL, cs.assemblySeconds * 1e3, cs.factorSeconds * 1e3);
+    for (std::size_t k = 0; k < st.catenaries.size(); ++k) {
+        const auto& cat = st.catenaries[k];
+        std::printf(
+            "\nCatenary %zu — droppers (unstretched length, preload, designed vs solved "
+            "contact-wire height):\n",
+            k + 1);
+        std::printf("  span dropper     x [m]  length [m]  preload [N]  design [m]   solved [m]\n");
+        for (std::size_t i = 0; i < cat.design.droppers.size(); ++i) {
+            const auto& d = cat.mesh->droppers()[i];
+            const auto& dd = cat.design.droppers[i];
+            std::printf("  %4d %7d %9.2f %11.4f %12.2f %10.4f %12.6f\n", d.span + 1, d.index + 1,
+                        d.x, dd.length, dd.preload, d.designHeight,
+                        cat.check.solvedState[fem::fullIndex(d.node, fem::Wire::Contact, false)]);
+        }
+    }
+    std::printf("\nLargest height error of the assembled model: %.3g m\n", maxErr);
+    std::printf("Contact-wire elasticity, span %d (small force, all droppers taut):\n", span + 1);
+    std::printf(
+        "  at support %.3f mm/N, mid-span %.3f mm/N, max %.3f, min %.3f mm/N, "
+        "non-uniformity %.1f %%\n",
+        el.atSupport * 1e3, el.atMidspan * 1e3, el.max * 1e3, el.min * 1e3,
+        el.nonuniformity() * 100.0);
+    return kExitOk;
+}
+
+}  // namespace catenaria::cli

@@ -1,0 +1,9 @@
+// The subcommands of catenaria-cli. Each returns an exit code (cli_args.hpp): 0 done, 1 the run
+// failed (message on stderr), 2 bad input (the message names the field).
+#pragma once
+
+namespace catenaria::cli {
+
+int commandStatics(int argc, char** argv);
+
+}  // namespace catenaria::cli

@@ -1,0 +1,74 @@
+// catenaria-cli: every run, validation, export and benchmark without a display.
+#include <QCoreApplication>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "catenaria/version.hpp"
+#include "cli/cli_args.hpp"
+#include "cli/commands.hpp"
+#include "model/validation.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: catenaria-cli <subcommand> [options]\n"
+    "\n"
+    "Subcommands:\n"
+    "  statics  --case <name|file.json> [--span N] [--json]\n"
+    "           dropper lengths, designed vs solved contact-wire heights, elasticity\n"
+    "  run      --case <name|file.json> [--out DIR] [--json]   (not built yet)\n"
+    "  validate en50318-2002 [--speed 250|300] [--integrator implicit|explicit] [--json]\n"
+    "           (not built yet)\n"
+    "  bench    [--json]                                          (not built yet)\n"
+    "  linkage  <file.json | --example> [--height h] [--json]    (not built yet)\n"
+    "  catalogue init|list|report|export|import --db FILE        (not built yet)\n"
+    "\n"
+    "Options:\n"
+    "  --help       this text\n"
+    "  --version    the program version\n"
+    "\n"
+    "Exit codes: 0 done, 1 the run failed, 2 bad input.\n";
+
+int usageError(const std::string& msg) {
+    std::fprintf(stderr, "catenaria-cli: %s\n%s", msg.c_str(), kUsage);
+    return catenaria::cli::kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace catenaria::cli;
+    QCoreApplication app(argc, argv);
+    if (argc < 2)
+        return usageError("no subcommand given");
+    const std::string cmd = argv[1];
+    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+        std::fputs(kUsage, stdout);
+        return kExitOk;
+    }
+    if (cmd == "--version") {
+        std::printf("catenaria-cli %s\n", catenaria::kVersionString);
+        return kExitOk;
+    }
+    try {
+        if (cmd == "statics")
+            return commandStatics(argc, argv);
+        if (cmd == "run" || cmd == "validate" || cmd == "bench" || cmd == "linkage" ||
+            cmd == "catalogue") {
+            std::fprintf(stderr, "catenaria-cli: %s is not built yet in this version.\n",
+                         cmd.c_str());
+            return kExitRunFailed;
+        }
+        return usageError("unknown subcommand \"" + cmd + "\"");
+    } catch (const UsageError& e) {
+        return usageError(e.what());
+    } catch (const catenaria::InputError& e) {
+        std::fprintf(stderr, "catenaria-cli: %s\n", e.what());
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "catenaria-cli: the run failed: %s\n", e.what());
+        return kExitRunFailed;
+    }
+}

@@ -1,0 +1,143 @@
+#include "fem/catenary_assembly.hpp"
+
+#include <cmath>
+
+#include "fem/beam_element.hpp"
+#include "model/simulation_case.hpp"
+
+namespace catenaria::fem {
+namespace {
+
+using Triplets = std::vector<Eigen::Triplet<double>>;
+
+void addBeam(const CatenaryMesh& mesh, Wire wire, const CatenaryWire& w, Triplets& k, Triplets& m,
+             Vector& lumped, Vector& load) {
+    for (int e = 0; e < mesh.elementCount(); ++e) {
+        const double h = mesh.elementLength(e);
+        const Matrix4 ke = bendingStiffness(w.type.ei, h) + geometricStiffness(w.tension, h);
+        const Matrix4 me = consistentMass(w.type.linearMass, h);
+        const Vector4 ml = lumpedMass(w.type.linearMass, h);
+        const Vector4 fe = uniformLoad(-w.type.linearMass * kGravity, h);
+        const int idx[4] = {fullIndex(e, wire, false), fullIndex(e, wire, true),
+                            fullIndex(e + 1, wire, false), fullIndex(e + 1, wire, true)};
+        for (int i = 0; i < 4; ++i) {
+            for (int j = 0; j < 4; ++j) {
+                k.emplace_back(idx[i], idx[j], ke(i, j));
+                m.emplace_back(idx[i], idx[j], me(i, j));
+            }
+            lumped[idx[i]] += ml[i];
+            load[idx[i]] += fe[i];
+        }
+    }
+}
+
+// A point mass on a translational DOF: mass matrices and its weight.
+void addPointMass(int dof, double mass, Triplets& m, Vector& lumped, Vector& load) {
+    if (mass == 0.0)
+        return;
+    m.emplace_back(dof, dof, mass);
+    lumped[dof] += mass;
+    load[dof] -= mass * kGravity;
+}
+
+}  // namespace
+
+CatenaryMatrices assembleCatenary(const CatenaryMesh& mesh, const CatenaryDesign& design,
+                                  AssemblyTerms terms) {
+    const Catenary& cat = mesh.catenary();
+    const int nFull = 4 * mesh.nodeCount();
+    Triplets kt, mt;
+    Vector lumped = Vector::Zero(nFull), load = Vector::Zero(nFull);
+
+    if (terms.contactWire)
+        addBeam(mesh, Wire::Contact, cat.contactWire, kt, mt, lumped, load);
+    if (terms.messengerWire)
+        addBeam(mesh, Wire::Messenger, cat.messengerWire, kt, mt, lumped, load);
+
+    // Droppers (linear bar k·bbᵀ, b = e_mw − e_cw) with clamps and half the dropper mass on
+    // each wire; the unstretched length enters the loads: f += k·L0·b.
+    const auto& drops = mesh.droppers();
+    for (std::size_t i = 0; i < drops.size(); ++i) {
+        const MeshDropper& d = drops[i];
+        const int cw = fullIndex(d.node, Wire::Contact, false);
+        const int mw = fullIndex(d.node, Wire::Messenger, false);
+        const DropperDesign* dd = i < design.droppers.size() ? &design.droppers[i] : nullptr;
+        const double half = dd ? 0.5 * dd->mass : 0.0;
+        if (terms.contactWire)
+            addPointMass(cw, d.type.clampMassContact + half, mt, lumped, load);
+        if (terms.messengerWire)
+            addPointMass(mw, d.type.clampMassMessenger + half, mt, lumped, load);
+        if (terms.droppers && dd) {
+            const double k = dd->stiffness;
+            kt.emplace_back(cw, cw, k);
+            kt.emplace_back(mw, mw, k);
+            kt.emplace_back(cw, mw, -k);
+            kt.emplace_back(mw, cw, -k);
+            load[mw] += k * dd->length;
+            load[cw] -= k * dd->length;
+        }
+    }
+
+    // Supports: steady arm (mass on the contact wire, spring unstressed in the static state)
+    // and messenger support spring (preloaded: rest height above the static height).
+    const auto& sn = mesh.supportNodes();
+    for (std::size_t s = 0; s < sn.size(); ++s) {
+        const Support& sup = cat.support(s);
+        const int cw = fullIndex(sn[s], Wire::Contact, false);
+        const int mw = fullIndex(sn[s], Wire::Messenger, false);
+        if (terms.contactWire) {
+            addPointMass(cw, sup.steadyArm.mass, mt, lumped, load);
+            if (terms.supportSprings && sup.steadyArm.stiffness > 0.0 &&
+                s < design.contactSupportHeight.size()) {
+                kt.emplace_back(cw, cw, sup.steadyArm.stiffness);
+                load[cw] += sup.steadyArm.stiffness * design.contactSupportHeight[s];
+            }
+        }
+        if (terms.messengerWire && terms.supportSprings && !sup.messengerSupport.fixed &&
+            s < design.messengerSpringRest.size() && !std::isnan(design.messengerSpringRest[s])) {
+            kt.emplace_back(mw, mw, sup.messengerSupport.stiffness);
+            load[mw] += sup.messengerSupport.stiffness * design.messengerSpringRest[s];
+        }
+    }
+
+    CatenaryMatrices out;
+    out.fullStiffness.resize(nFull, nFull);
+    out.fullStiffness.setFromTriplets(kt.begin(), kt.end());
+    SparseMatrix fullMass(nFull, nFull);
+    fullMass.setFromTriplets(mt.begin(), mt.end());
+    out.fullLoad = load;
+
+    out.freeToFull.reserve(mesh.dofCount());
+    for (int n = 0; n < mesh.nodeCount(); ++n)
+        for (int slot = 0; slot < 4; ++slot)
+            if (mesh.dof(n, static_cast<Wire>(slot / 2), slot % 2) >= 0)
+                out.freeToFull.push_back(4 * n + slot);
+    out.stiffness = selectBlock(out.fullStiffness, out.freeToFull, out.freeToFull);
+    out.mass = selectBlock(fullMass, out.freeToFull, out.freeToFull);
+    out.lumpedMass.resize(static_cast<int>(out.freeToFull.size()));
+    for (std::size_t i = 0; i < out.freeToFull.size(); ++i)
+        out.lumpedMass[static_cast<int>(i)] = lumped[out.freeToFull[i]];
+    return out;
+}
+
+SparseMatrix selectBlock(const SparseMatrix& a, const std::vector<int>& rows,
+                         const std::vector<int>& cols) {
+    std::vector<int> rowMap(a.rows(), -1), colMap(a.cols(), -1);
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        rowMap[rows[i]] = static_cast<int>(i);
+    for (std::size_t j = 0; j < cols.size(); ++j)
+        colMap[cols[j]] = static_cast<int>(j);
+    Triplets t;
+    for (int c = 0; c < a.outerSize(); ++c) {
+        if (colMap[c] < 0)
+            continue;
+        for (SparseMatrix::InnerIterator it(a, c); it; ++it)
+            if (rowMap[it.row()] >= 0)
+                t.emplace_back(rowMap[it.row()], colMap[c], it.value());
+    }
+    SparseMatrix out(static_cast<int>(rows.size()), static_cast<int>(cols.size()));
+    out.setFromTriplets(t.begin(), t.end());
+    return out;
+}
+
+}  // namespace catenaria::fem

@@ -1,0 +1,110 @@
+#include "fem/catenary_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace catenaria::fem {
+namespace {
+
+// Appends nodes from a (exclusive) to b (inclusive), no element longer than hmax.
+void subdivide(std::vector<double>& x, double a, double b, double hmax) {
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a) / hmax - 1e-9)));
+    for (int i = 1; i <= n; ++i)
+        x.push_back(i == n ? b : a + (b - a) * i / n);
+}
+
+}  // namespace
+
+CatenaryMesh::CatenaryMesh(const Catenary& c, double hmax) : m_catenary(&c) {
+    const auto sx = c.supportPositions();
+    const bool anchors = c.ends == LineEnd::Anchor;
+    // Key points in order: (anchor), supports and droppers, (anchor).
+    if (anchors) {
+        m_x.push_back(sx.front() - c.anchorDistance);
+        subdivide(m_x, m_x.back(), sx.front(), hmax);
+    } else {
+        m_x.push_back(sx.front());
+    }
+    m_supportNodes.push_back(static_cast<int>(m_x.size()) - 1);
+    for (std::size_t s = 0; s < c.spans.size(); ++s) {
+        const Span& span = c.spans[s];
+        for (std::size_t d = 0; d < span.droppers.size(); ++d) {
+            const double xd = sx[s] + span.droppers[d].position;
+            subdivide(m_x, m_x.back(), xd, hmax);
+            MeshDropper md;
+            md.node = static_cast<int>(m_x.size()) - 1;
+            md.span = static_cast<int>(s);
+            md.index = static_cast<int>(d);
+            md.x = xd;
+            md.type = span.droppers[d].type;
+            m_droppers.push_back(md);
+        }
+        subdivide(m_x, m_x.back(), sx[s + 1], hmax);
+        m_supportNodes.push_back(static_cast<int>(m_x.size()) - 1);
+    }
+    if (anchors) {
+        subdivide(m_x, m_x.back(), sx.back() + c.anchorDistance, hmax);
+        m_fixedNodes = {0, static_cast<int>(m_x.size()) - 1};
+    } else {
+        m_fixedNodes = {m_supportNodes.front(), m_supportNodes.back()};
+    }
+    for (auto& d : m_droppers)
+        d.designHeight = designContactHeight(d.x);
+
+    // DOF numbering, node by node (banded).
+    m_dofs.assign(4 * m_x.size(), -1);
+    std::vector<char> cwFixed(m_x.size(), 0), mwFixed(m_x.size(), 0);
+    for (int n : m_fixedNodes)
+        cwFixed[n] = mwFixed[n] = 1;
+    for (std::size_t i = 0; i < m_supportNodes.size(); ++i)
+        if (c.support(i).messengerSupport.fixed)
+            mwFixed[m_supportNodes[i]] = 1;
+    int next = 0;
+    for (std::size_t n = 0; n < m_x.size(); ++n) {
+        if (!cwFixed[n])
+            m_dofs[4 * n + 0] = next++;
+        m_dofs[4 * n + 1] = next++;
+        if (!mwFixed[n])
+            m_dofs[4 * n + 2] = next++;
+        m_dofs[4 * n + 3] = next++;
+    }
+    m_dofCount = next;
+}
+
+double CatenaryMesh::designContactHeight(double x) const {
+    const Catenary& c = *m_catenary;
+    const auto sx = c.supportPositions();
+    if (x <= sx.front()) {
+        if (c.ends != LineEnd::Anchor || c.anchorDistance <= 0.0)
+            return c.support(0).contactHeight;
+        const double t = (sx.front() - x) / c.anchorDistance;
+        return c.support(0).contactHeight + t * c.anchorContactRise;
+    }
+    if (x >= sx.back()) {
+        const double h = c.lastSupport.contactHeight;
+        if (c.ends != LineEnd::Anchor || c.anchorDistance <= 0.0)
+            return h;
+        const double t = (x - sx.back()) / c.anchorDistance;
+        return h + t * c.anchorContactRise;
+    }
+    std::size_t s = std::upper_bound(sx.begin(), sx.end(), x) - sx.begin() - 1;
+    s = std::min(s, c.spans.size() - 1);
+    const double xi = (x - sx[s]) / c.spans[s].length;
+    const double h0 = c.support(s).contactHeight, h1 = c.support(s + 1).contactHeight;
+    return h0 + (h1 - h0) * xi - 4.0 * c.spans[s].presag * xi * (1.0 - xi);
+}
+
+double CatenaryMesh::messengerSupportHeight(int i) const {
+    const Support& s = m_catenary->support(static_cast<std::size_t>(i));
+    return s.contactHeight + s.encumbrance;
+}
+
+int CatenaryMesh::elementAt(double x, double& local) const {
+    auto it = std::upper_bound(m_x.begin(), m_x.end(), x);
+    int e = static_cast<int>(it - m_x.begin()) - 1;
+    e = std::clamp(e, 0, elementCount() - 1);
+    local = std::clamp(x - m_x[e], 0.0, elementLength(e));
+    return e;
+}
+
+}  // namespace catenaria::fem

@@ -1,0 +1,37 @@
+// Lumped-mass pantograph (paper eq. 14–16). Masses form a chain from the head (index 0)
+// downward; spring/damper i joins mass i and mass i+1, the last one joins the lowest mass
+// to the roof. SI units; heights are measured from the spring datum (the contact wire's
+// designed height at the supports), where all springs are unstressed (assumption [A]).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace catenaria {
+
+// A contact element of the head (eq. 16). With stiffness == 0 it is rigid (the head touches
+// the wire directly); with stiffness > 0 it is a massless spring between head and wire, which
+// is condensed statically into the contact law (series with the penalty spring).
+struct ContactElement {
+    double stiffness = 0.0;  // N/m, 0 = rigid
+};
+
+struct PantographType {
+    std::string name;
+    std::vector<double> masses;     // kg, head first
+    std::vector<double> stiffness;  // N/m, same count as masses: i joins i and i+1 (last: roof)
+    std::vector<double> damping;    // N·s/m, same layout as stiffness
+    double staticForce = 0.0;       // N, upward on the lowest mass (net of the weights)
+    double aeroCoefficient = 0.0;   // N·s²/m², aerodynamic force c·v² upward
+    int aeroMass = 0;               // index of the mass that takes the aerodynamic force
+    std::vector<ContactElement> contactElements{ContactElement{}};  // 1, or 2 for overlaps
+    double contactZoneLength = 0.0;  // m, collector contact-zone length l (0 = point contact)
+};
+
+// A pantograph on the train: its type and its distance behind the first pantograph.
+struct TrainPantograph {
+    PantographType type;
+    double offset = 0.0;  // m behind the leading pantograph (>= 0)
+};
+
+}  // namespace catenaria

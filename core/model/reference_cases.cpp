@@ -1,0 +1,140 @@
+#include "model/reference_cases.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace catenaria {
+namespace {
+
+WireType contactWireType() {
+    return {"EN50318-2002 contact wire", 1.35, 0.0, 195.0};
+}
+WireType messengerWireType() {
+    return {"EN50318-2002 messenger wire", 1.07, 0.0, 131.7};
+}
+DropperType referenceDropper() {
+    return {"EN50318-2002 dropper", 1.0e5, 0.0, 0.117, 0.195, 0.165};
+}
+
+Support referenceSupport() {
+    Support s;
+    s.contactHeight = 5.3;  // [A] absolute height irrelevant to the dynamics
+    s.encumbrance = 1.2;
+    s.steadyArm = {};  // [P] no steady arm
+    // [S] 5e4 N/m at the intermediate supports; at the line ends both wires are fixed [A].
+    s.messengerSupport.stiffness = 5.0e4;
+    return s;
+}
+
+Catenary evenCatenary(int spans, int droppersPerSpan, double spanLength, const char* name) {
+    Catenary c;
+    c.name = name;
+    c.contactWire = {contactWireType(), 20000.0};
+    c.messengerWire = {messengerWireType(), 16000.0};
+    c.rayleighAlpha = 0.0125;
+    c.rayleighBeta = 1.0e-4;
+    const double spacing = spanLength / droppersPerSpan;
+    for (int s = 0; s < spans; ++s) {
+        Span span;
+        span.length = spanLength;
+        span.start = referenceSupport();
+        for (int d = 0; d < droppersPerSpan; ++d)
+            span.droppers.push_back({spacing * (d + 0.5), referenceDropper()});
+        c.spans.push_back(span);
+    }
+    c.lastSupport = referenceSupport();
+    return c;
+}
+
+}  // namespace
+
+Catenary en50318Catenary() {
+    Catenary c = evenCatenary(10, 9, 60.0, "EN50318-2002 reference catenary");
+    const double pos[9] = {5.0, 10.5, 17.0, 23.5, 30.0, 36.5, 43.0, 49.5, 55.0};
+    for (auto& span : c.spans)
+        for (int d = 0; d < 9; ++d)
+            span.droppers[d].position = pos[d];
+    return c;
+}
+
+PantographType en50318Pantograph() {
+    PantographType p;
+    p.name = "EN50318-2002 reference pantograph";
+    p.masses = {7.2, 15.0};
+    p.stiffness = {4200.0, 50.0};
+    p.damping = {10.0, 90.0};
+    p.staticForce = 120.0;
+    p.contactElements = {ContactElement{}};
+    p.contactZoneLength = 0.0;
+    return p;
+}
+
+SimulationCase en50318Case(double speedKmh) {
+    if (speedKmh != 250.0 && speedKmh != 300.0)
+        throw std::invalid_argument("EN 50318:2002 defines 250 and 300 km/h only");
+    SimulationCase c;
+    c.name = speedKmh == 250.0 ? "en50318-2002-250" : "en50318-2002-300";
+    c.description =
+        "EN 50318:2002 reference case (simple catenary, 10 spans of 60 m, two-mass "
+        "pantograph) at " +
+        std::to_string(static_cast<int>(speedKmh)) + " km/h.";
+    c.catenaries = {en50318Catenary()};
+    c.train = {TrainPantograph{en50318Pantograph(), 0.0}};
+    c.operation = {kmhToMs(speedKmh), 10.0, 590.0};
+    c.solver.integrator = Integrator::Implicit;
+    c.solver.maxElementLength = 0.25;
+    c.solver.timeStep = 5.0e-4;
+    c.solver.contact = ContactMethod::Penalty;
+    c.solver.contactStiffness = 50000.0;
+    c.evaluation = {240.0, 360.0, 20.0, {240.0, 300.0, 360.0}};
+    c.provenance = {
+        {"spans", "10 x 60 m", "S"},
+        {"dropper positions", "5.0, 10.5, 17.0, 23.5, 30.0, 36.5, 43.0, 49.5, 55.0 m", "S"},
+        {"encumbrance", "1.2 m", "B"},
+        {"contact wire pre-sag", "0", "P"},
+        {"contact wire", "1.35 kg/m, 20 kN, EI 195 N m2", "S"},
+        {"messenger wire", "1.07 kg/m, 16 kN, EI 131.7 N m2", "S"},
+        {"dropper stiffness", "1e5 N/m", "S"},
+        {"dropper mass", "0.117 kg/m", "B"},
+        {"dropper clamps", "0.195 kg contact, 0.165 kg messenger", "B"},
+        {"steady arm", "none", "P"},
+        {"messenger support", "5e4 N/m at intermediate supports", "S"},
+        {"line ends", "both wires fixed at 0 and 600 m", "A"},
+        {"Rayleigh damping", "alpha 0.0125 1/s, beta 1e-4 s", "B"},
+        {"pantograph masses", "head 7.2 kg, frame 15 kg", "S"},
+        {"pantograph springs/dampers", "k1 4200 N/m, c1 10 Ns/m, k2 50 N/m, c2 90 Ns/m", "S"},
+        {"static uplift force", "120 N on the frame", "A"},
+        {"spring datum", "contact-wire height at the supports", "A"},
+        {"aerodynamic force", "none", "A"},
+        {"contact", "penalty 50000 N/m, point contact", "A"},
+        {"run", "start 10 m, stop 590 m, window 240-360 m, 20 Hz Butterworth zero phase", "A"},
+    };
+    return c;
+}
+
+SimulationCase indicaCase(int test, int pantographs) {
+    struct Row {
+        int nv, np;
+        double lv;
+    };
+    static const Row rows[5] = {{3, 7, 20}, {3, 17, 20}, {3, 13, 40}, {4, 32, 60}, {4, 40, 60}};
+    if (test < 1 || test > 5 || pantographs < 1 || pantographs > 4)
+        throw std::invalid_argument("INDICA battery: test 1-5, 1-4 pantographs");
+    const Row r = rows[test - 1];
+    SimulationCase c;
+    c.name = "indica-test" + std::to_string(test) + "-p" + std::to_string(pantographs);
+    c.description = "INDICA test battery, Table 1 test " + std::to_string(test) + ", " +
+                    std::to_string(pantographs) + " pantograph(s).";
+    c.catenaries = {evenCatenary(r.nv, r.np, r.lv, "INDICA battery catenary")};
+    for (int p = 0; p < pantographs; ++p)
+        c.train.push_back(TrainPantograph{en50318Pantograph(), 20.0 * p});
+    const double length = r.nv * r.lv;
+    const double offset = 20.0 * (pantographs - 1);
+    c.operation = {kmhToMs(200.0), offset + 0.5, length - 0.5};
+    c.solver.maxElementLength = 0.25;
+    c.solver.timeStep = 5.0e-4;
+    c.evaluation = {0.0, length, 20.0, {}};
+    return c;
+}
+
+}  // namespace catenaria

@@ -1,0 +1,21 @@
+// Built-in reference cases, independent of any file: the EN 50318:2002 reference catenary and
+// pantograph with the provenance tag of every value (shared/reference/en50318-2002.md), and the
+// INDICA test battery lines (shared/reference/indica-battery.md). The bundled JSON case files in
+// resources/ hold the same values; tests/db checks that they agree field by field.
+#pragma once
+
+#include "model/simulation_case.hpp"
+
+namespace catenaria {
+
+// EN 50318:2002 reference case at 250 or 300 km/h, under the modelling rules of the reference
+// run (start 10 m, stop 590 m, window 240–360 m, 20 Hz filter, penalty 50 kN/m).
+SimulationCase en50318Case(double speedKmh);
+
+Catenary en50318Catenary();
+PantographType en50318Pantograph();
+
+// INDICA battery test 1–5 (Table 1) with n pantographs 20 m apart at 200 km/h.
+SimulationCase indicaCase(int test, int pantographs);
+
+}  // namespace catenaria

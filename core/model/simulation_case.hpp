@@ -1,0 +1,70 @@
+// A complete simulation case: the line (one or two catenaries), the train of pantographs,
+// the operation, the solver settings and the evaluation rules. SI units inside; speeds in m/s.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/catenary.hpp"
+#include "model/pantograph.hpp"
+
+namespace catenaria {
+
+enum class Integrator { Implicit, Explicit };
+enum class ContactMethod { Penalty, Lagrange };
+enum class MassMatrix { Consistent, Lumped };
+
+struct SolverSettings {
+    Integrator integrator = Integrator::Implicit;
+    double maxElementLength = 0.25;  // m; nodes fall exactly on supports and droppers
+    double timeStep = 5.0e-4;        // s; 0 = choose (explicit: 0.9 × the stable limit)
+    ContactMethod contact = ContactMethod::Penalty;
+    double contactStiffness = 50000.0;  // N/m, penalty method
+    // Mass matrix of the implicit integrator (the explicit one always lumps).
+    MassMatrix implicitMass = MassMatrix::Consistent;
+    double hhtAlpha = 0.0;        // HHT-α in [-1/3, 0]; 0 = Newmark average acceleration
+    double outputInterval = 0.0;  // s between stored samples; 0 = every step
+    double snapshotRate = 25.0;   // profile snapshots per second of simulated time; 0 = none
+};
+
+struct Operation {
+    double speed = 0.0;   // m/s
+    double startX = 0.0;  // m, leading pantograph's start position
+    double endX = 0.0;    // m, leading pantograph's end position
+};
+
+struct Evaluation {
+    double windowStart = 0.0;            // m, evaluation window along the line
+    double windowEnd = 0.0;              // m
+    double filterCutoff = 20.0;          // Hz, 4th-order Butterworth, zero phase
+    std::vector<double> upliftSupports;  // m, supports where the uplift is evaluated
+};
+
+// A parameter value with its provenance tag (see shared/reference: C, S, B, P, A).
+struct TaggedValue {
+    std::string item;
+    std::string value;
+    std::string tag;
+};
+
+struct SimulationCase {
+    std::string name;
+    std::string description;
+    std::vector<Catenary> catenaries;  // 1, or 2 with overlapped spans
+    std::vector<TrainPantograph> train;
+    Operation operation;
+    SolverSettings solver;
+    Evaluation evaluation;
+    std::vector<TaggedValue> provenance;
+};
+
+inline double kmhToMs(double kmh) {
+    return kmh / 3.6;
+}
+inline double msToKmh(double ms) {
+    return ms * 3.6;
+}
+
+inline constexpr double kGravity = 9.81;  // m/s²
+
+}  // namespace catenaria

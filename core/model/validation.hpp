@@ -1,0 +1,32 @@
+// Input validation: every problem of a case, each as one sentence naming where it is
+// (catenary, span, dropper, field). An empty list means the case can be run.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "model/simulation_case.hpp"
+
+namespace catenaria {
+
+// Bad input a user can cause. The message says what is wrong and where, in one sentence.
+class InputError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+// A run that failed for a numerical or physical reason (blow-up, no equilibrium, ...).
+class RunError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+std::vector<std::string> validateCatenary(const Catenary& c, const std::string& where);
+std::vector<std::string> validatePantograph(const PantographType& p, const std::string& where);
+std::vector<std::string> validateCase(const SimulationCase& c);
+
+// Throws InputError with the first problem (and the count of others) when there are any.
+void requireValid(const std::vector<std::string>& problems);
+
+}  // namespace catenaria

@@ -1,0 +1,217 @@
+#include "statics/catenary_statics.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "linalg/sparse_factor.hpp"
+#include "model/validation.hpp"
+
+namespace catenaria::statics {
+
+using fem::fullIndex;
+using fem::Wire;
+
+fem::Vector solvePrescribed(const fem::SparseMatrix& k, const fem::Vector& f,
+                            const std::vector<int>& unknown, const std::vector<int>& prescribed,
+                            const fem::Vector& prescribedValues, fem::Vector* reactions) {
+    fem::Vector y = fem::Vector::Zero(k.rows());
+    for (std::size_t i = 0; i < prescribed.size(); ++i)
+        y[prescribed[i]] = prescribedValues[static_cast<int>(i)];
+    const fem::SparseMatrix kuu = fem::selectBlock(k, unknown, unknown);
+    const fem::SparseMatrix kup = fem::selectBlock(k, unknown, prescribed);
+    fem::Vector rhs(static_cast<int>(unknown.size()));
+    for (std::size_t i = 0; i < unknown.size(); ++i)
+        rhs[static_cast<int>(i)] = f[unknown[i]];
+    rhs -= kup * prescribedValues;
+    linalg::SparseFactor factor;
+    if (!factor.factorize(kuu))
+        throw RunError(
+            "statics: the catenary's stiffness matrix is singular (is every wire held "
+            "somewhere?).");
+    const fem::Vector yu = factor.solve(rhs);
+    for (std::size_t i = 0; i < unknown.size(); ++i)
+        y[unknown[i]] = yu[static_cast<int>(i)];
+    if (reactions) {
+        const fem::Vector ky = k * y;
+        reactions->resize(static_cast<int>(prescribed.size()));
+        for (std::size_t i = 0; i < prescribed.size(); ++i)
+            (*reactions)[static_cast<int>(i)] = ky[prescribed[i]] - f[prescribed[i]];
+    }
+    return y;
+}
+
+namespace {
+
+std::string fmt(double v, int prec = 3) {
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(prec);
+    s << v;
+    return s.str();
+}
+
+std::string dropperName(const std::string& where, const fem::MeshDropper& d) {
+    return where + ", span " + std::to_string(d.span + 1) + ", dropper " +
+           std::to_string(d.index + 1);
+}
+
+}  // namespace
+
+fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::string& where) {
+    const Catenary& cat = mesh.catenary();
+    const auto& drops = mesh.droppers();
+    const auto& sn = mesh.supportNodes();
+    const int nNodes = mesh.nodeCount();
+
+    fem::CatenaryDesign design;
+    design.droppers.resize(drops.size());
+    for (std::size_t i = 0; i < drops.size(); ++i) {
+        auto& dd = design.droppers[i];
+        dd.length = 0.5 * cat.support(drops[i].span).encumbrance;  // first guess
+        dd.mass = drops[i].type.linearMass * dd.length;
+    }
+
+    // Prescribed and unknown DOFs of each single-wire problem.
+    std::vector<char> isDropperNode(nNodes, 0), isFixedNode(nNodes, 0), isSupportNode(nNodes, 0);
+    for (const auto& d : drops)
+        isDropperNode[d.node] = 1;
+    for (int n : mesh.fixedNodes())
+        isFixedNode[n] = 1;
+    for (int n : sn)
+        isSupportNode[n] = 1;
+    std::vector<int> cwUnknown, cwPrescribed, mwUnknown, mwPrescribed;
+    fem::Vector cwValues, mwValues;
+    std::vector<double> cwv, mwv;
+    for (int n = 0; n < nNodes; ++n) {
+        cwUnknown.push_back(fullIndex(n, Wire::Contact, true));
+        mwUnknown.push_back(fullIndex(n, Wire::Messenger, true));
+        if (isDropperNode[n] || isFixedNode[n]) {
+            cwPrescribed.push_back(fullIndex(n, Wire::Contact, false));
+            cwv.push_back(mesh.designContactHeight(mesh.x(n)));
+        } else {
+            cwUnknown.push_back(fullIndex(n, Wire::Contact, false));
+        }
+        if (isSupportNode[n] || isFixedNode[n]) {
+            mwPrescribed.push_back(fullIndex(n, Wire::Messenger, false));
+            double h = 0.0;
+            if (isSupportNode[n]) {
+                for (std::size_t s = 0; s < sn.size(); ++s)
+                    if (sn[s] == n)
+                        h = mesh.messengerSupportHeight(static_cast<int>(s));
+            } else {  // an anchor beyond the end support
+                const bool first = n == 0;
+                const int s = first ? 0 : static_cast<int>(sn.size()) - 1;
+                h = mesh.messengerSupportHeight(s) + cat.anchorMessengerRise;
+            }
+            mwv.push_back(h);
+        } else {
+            mwUnknown.push_back(fullIndex(n, Wire::Messenger, false));
+        }
+    }
+    cwValues = Eigen::Map<fem::Vector>(cwv.data(), static_cast<int>(cwv.size()));
+    mwValues = Eigen::Map<fem::Vector>(mwv.data(), static_cast<int>(mwv.size()));
+
+    fem::Vector cwState, mwState, cwReact, mwReact;
+    for (int round = 0; round < 20; ++round) {
+        // 1. Contact wire held at the droppers: reactions = preloads.
+        const auto cwm =
+            fem::assembleCatenary(mesh, design, fem::AssemblyTerms{true, false, false, false});
+        cwState = solvePrescribed(cwm.fullStiffness, cwm.fullLoad, cwUnknown, cwPrescribed,
+                                  cwValues, &cwReact);
+        // 2. Messenger held at the supports, loaded by the preloads.
+        auto mwm =
+            fem::assembleCatenary(mesh, design, fem::AssemblyTerms{false, true, false, false});
+        std::size_t pi = 0;
+        for (std::size_t i = 0; i < drops.size(); ++i) {
+            while (cwPrescribed[pi] != fullIndex(drops[i].node, Wire::Contact, false))
+                ++pi;
+            design.droppers[i].preload = cwReact[static_cast<int>(pi)];
+            mwm.fullLoad[fullIndex(drops[i].node, Wire::Messenger, false)] -=
+                design.droppers[i].preload;
+        }
+        mwState = solvePrescribed(mwm.fullStiffness, mwm.fullLoad, mwUnknown, mwPrescribed,
+                                  mwValues, &mwReact);
+        // 3. Lengths.
+        double change = 0.0;
+        for (std::size_t i = 0; i < drops.size(); ++i) {
+            const auto& d = drops[i];
+            auto& dd = design.droppers[i];
+            if (!(dd.preload > 0.0))
+                throw InputError(dropperName(where, d) +
+                                 ": the design needs a compressive "
+                                 "dropper force (" +
+                                 fmt(dd.preload, 1) +
+                                 " N) to hold the contact wire at its designed height; check "
+                                 "the pre-sag and the dropper positions.");
+            dd.geometricLength = mwState[fullIndex(d.node, Wire::Messenger, false)] -
+                                 cwState[fullIndex(d.node, Wire::Contact, false)];
+            if (!(dd.geometricLength > 0.05))
+                throw InputError(dropperName(where, d) + ": the messenger hangs " +
+                                 fmt(dd.geometricLength) +
+                                 " m above the contact wire there; "
+                                 "increase the encumbrance.");
+            double length = dd.geometricLength;
+            for (int it = 0; it < 5; ++it) {
+                dd.stiffness = d.type.stiffnessFor(length);
+                length = dd.geometricLength - dd.preload / dd.stiffness;
+            }
+            change = std::max(change, std::abs(length - dd.length));
+            dd.length = length;
+            dd.mass = d.type.linearMass * length;
+        }
+        if (change < 1e-10)
+            break;
+    }
+
+    // Support data.
+    design.messengerReaction.assign(sn.size(), 0.0);
+    design.messengerSpringRest.assign(sn.size(), std::numeric_limits<double>::quiet_NaN());
+    design.contactSupportHeight.assign(sn.size(), 0.0);
+    for (std::size_t s = 0; s < sn.size(); ++s) {
+        const int mwDof = fullIndex(sn[s], Wire::Messenger, false);
+        for (std::size_t p = 0; p < mwPrescribed.size(); ++p)
+            if (mwPrescribed[p] == mwDof)
+                design.messengerReaction[s] = mwReact[static_cast<int>(p)];
+        const Support& sup = cat.support(s);
+        const bool endFixed = cat.ends == LineEnd::Fixed && (s == 0 || s + 1 == sn.size());
+        if (!sup.messengerSupport.fixed && !endFixed)
+            design.messengerSpringRest[s] =
+                mwState[mwDof] + design.messengerReaction[s] / sup.messengerSupport.stiffness;
+        design.contactSupportHeight[s] = cwState[fullIndex(sn[s], Wire::Contact, false)];
+    }
+    design.staticState = fem::Vector::Zero(4 * nNodes);
+    for (int n = 0; n < nNodes; ++n)
+        for (int slot = 0; slot < 4; ++slot) {
+            const int i = 4 * n + slot;
+            design.staticState[i] = slot < 2 ? cwState[i] : mwState[i];
+        }
+    return design;
+}
+
+StaticCheck checkAssembledStatics(const fem::CatenaryMesh& mesh,
+                                  const fem::CatenaryDesign& design) {
+    const auto m = fem::assembleCatenary(mesh, design);
+    std::vector<int> prescribed;
+    std::vector<char> isFree(4 * mesh.nodeCount(), 0);
+    for (int i : m.freeToFull)
+        isFree[i] = 1;
+    std::vector<double> vals;
+    for (int i = 0; i < 4 * mesh.nodeCount(); ++i)
+        if (!isFree[i]) {
+            prescribed.push_back(i);
+            vals.push_back(design.staticState[i]);
+        }
+    const fem::Vector pv = Eigen::Map<fem::Vector>(vals.data(), static_cast<int>(vals.size()));
+    StaticCheck out;
+    out.solvedState =
+        solvePrescribed(m.fullStiffness, m.fullLoad, m.freeToFull, prescribed, pv, nullptr);
+    out.maxStateError = (out.solvedState - design.staticState).lpNorm<Eigen::Infinity>();
+    for (const auto& d : mesh.droppers())
+        out.maxHeightError = std::max(
+            out.maxHeightError,
+            std::abs(out.solvedState[fullIndex(d.node, Wire::Contact, false)] - d.designHeight));
+    return out;
+}
+
+}  // namespace catenaria::statics

@@ -1,0 +1,43 @@
+// Statics of one catenary: dropper-length calculation and the check of the assembled model.
+//
+// Dropper-length calculation (the EN 50318 modelling rule, general geometry):
+//  1. the contact wire alone, held at its designed height at every dropper (and fixed at the
+//     line ends), under its weight, the contact clamps, half the dropper masses and the steady
+//     arms' masses: the reactions at the droppers are the dropper preloads;
+//  2. the messenger alone, held at its designed height at the supports, under its weight, the
+//     messenger clamps, half the dropper masses and the preloads: its shape at the droppers;
+//  3. unstretched length = messenger − contact-wire height − preload / stiffness. The dropper
+//     masses depend on the lengths, so 1–3 repeat until the lengths settle (3–4 rounds).
+// Then the whole catenary is assembled with those droppers (and the support springs preloaded
+// by the messenger reactions) and solved under gravity: it must reproduce the design.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fem/catenary_assembly.hpp"
+#include "fem/catenary_mesh.hpp"
+
+namespace catenaria::statics {
+
+struct StaticCheck {
+    double maxHeightError = 0.0;  // m, |solved − designed| contact-wire height at the droppers
+    double maxStateError = 0.0;   // m, largest difference of any DOF from the design statics
+    fem::Vector solvedState;      // full DOF list, absolute heights and slopes
+};
+
+// Dropper-length calculation. Throws InputError when the design cannot be built with
+// tension-only droppers (a compressive preload, a messenger below the contact wire) and names
+// the catenary, span and dropper.
+fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::string& where);
+
+// Solves the assembled catenary with the designed droppers under gravity.
+StaticCheck checkAssembledStatics(const fem::CatenaryMesh& mesh, const fem::CatenaryDesign& design);
+
+// Solves K y = f for the unknown DOFs with the prescribed ones held at their values; returns
+// the full vector, and the reactions (K y − f) at the prescribed DOFs.
+fem::Vector solvePrescribed(const fem::SparseMatrix& k, const fem::Vector& f,
+                            const std::vector<int>& unknown, const std::vector<int>& prescribed,
+                            const fem::Vector& prescribedValues, fem::Vector* reactions);
+
+}  // namespace catenaria::statics

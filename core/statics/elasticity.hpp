@@ -1,0 +1,27 @@
+// Static elasticity of the contact wire: uplift per newton of a static upward force applied
+// at a point of the contact wire, along a span. The small-force value (all droppers taut) is
+// linear: K u = F·N(x), elasticity = w(x)/F.
+#pragma once
+
+#include <vector>
+
+#include "fem/catenary_assembly.hpp"
+#include "fem/catenary_mesh.hpp"
+
+namespace catenaria::statics {
+
+struct ElasticityCurve {
+    std::vector<double> x;           // m, absolute positions
+    std::vector<double> elasticity;  // m/N at each x
+    double atSupport = 0.0;          // m/N, at the span's start support
+    double atMidspan = 0.0;          // m/N, at mid-span
+    double max = 0.0, min = 0.0;     // m/N, extremes along the span
+    double nonuniformity() const { return (max - min) / (max + min); }
+};
+
+// Elasticity along span `span` (0-based), sampled every `step` metres (and at every dropper).
+ElasticityCurve contactWireElasticity(const fem::CatenaryMesh& mesh,
+                                      const fem::CatenaryMatrices& matrices, int span,
+                                      double step = 0.25);
+
+}  // namespace catenaria::statics

@@ -1,0 +1,492 @@
+#include "db/case_json.hpp"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <map>
+
+#include "model/validation.hpp"
+
+namespace catenaria::db {
+namespace {
+
+// Reads fields of one JSON object, collecting errors that name where the field is.
+class Fields {
+  public:
+    Fields(const QJsonObject& o, QString where, QStringList* errors)
+        : m_o(o), m_where(std::move(where)), m_errors(errors) {}
+
+    double number(const char* key, double fallback, bool required = false) const {
+        const QJsonValue v = m_o.value(key);
+        if (v.isUndefined()) {
+            if (required)
+                error(QStringLiteral("field \"%1\" is missing").arg(key));
+            return fallback;
+        }
+        if (!v.isDouble()) {
+            error(QStringLiteral("field \"%1\" must be a number").arg(key));
+            return fallback;
+        }
+        return v.toDouble();
+    }
+    QString string(const char* key, const QString& fallback, bool required = false) const {
+        const QJsonValue v = m_o.value(key);
+        if (v.isUndefined()) {
+            if (required)
+                error(QStringLiteral("field \"%1\" is missing").arg(key));
+            return fallback;
+        }
+        if (!v.isString()) {
+            error(QStringLiteral("field \"%1\" must be a string").arg(key));
+            return fallback;
+        }
+        return v.toString();
+    }
+    QJsonObject object(const char* key, bool required = false) const {
+        const QJsonValue v = m_o.value(key);
+        if (v.isUndefined()) {
+            if (required)
+                error(QStringLiteral("field \"%1\" is missing").arg(key));
+            return {};
+        }
+        if (!v.isObject())
+            error(QStringLiteral("field \"%1\" must be an object").arg(key));
+        return v.toObject();
+    }
+    QJsonArray array(const char* key, bool required = false) const {
+        const QJsonValue v = m_o.value(key);
+        if (v.isUndefined()) {
+            if (required)
+                error(QStringLiteral("field \"%1\" is missing").arg(key));
+            return {};
+        }
+        if (!v.isArray())
+            error(QStringLiteral("field \"%1\" must be an array").arg(key));
+        return v.toArray();
+    }
+    std::vector<double> numbers(const char* key, bool required = false) const {
+        std::vector<double> out;
+        const QJsonArray a = array(key, required);
+        for (int i = 0; i < a.size(); ++i) {
+            if (!a[i].isDouble())
+                error(QStringLiteral("entry %1 of \"%2\" must be a number").arg(i + 1).arg(key));
+            out.push_back(a[i].toDouble());
+        }
+        return out;
+    }
+    bool has(const char* key) const { return m_o.contains(key); }
+    void error(const QString& what) const { m_errors->append(m_where + ": " + what + "."); }
+    const QString& where() const { return m_where; }
+
+  private:
+    QJsonObject m_o;
+    QString m_where;
+    QStringList* m_errors;
+};
+
+const char* kFormat = "catenaria-case";
+constexpr int kFormatVersion = 1;
+
+Support readSupport(const QJsonObject& o, const QString& where, QStringList* errors) {
+    Fields f(o, where, errors);
+    Support s;
+    s.contactHeight = f.number("contact_height_m", 0.0, true);
+    s.encumbrance = f.number("encumbrance_m", 0.0, true);
+    const QJsonObject arm = f.object("steady_arm");
+    Fields af(arm, where + ", steady arm", errors);
+    s.steadyArm.mass = af.number("mass_kg", 0.0);
+    s.steadyArm.stiffness = af.number("stiffness_N_per_m", 0.0);
+    const QJsonValue ms = o.value("messenger_support");
+    if (ms.isString() && ms.toString() == "fixed") {
+        s.messengerSupport.fixed = true;
+    } else if (ms.isObject()) {
+        Fields mf(ms.toObject(), where + ", messenger support", errors);
+        s.messengerSupport.stiffness = mf.number("stiffness_N_per_m", 0.0, true);
+    } else {
+        f.error("field \"messenger_support\" must be \"fixed\" or {\"stiffness_N_per_m\": …}");
+    }
+    return s;
+}
+
+QJsonObject writeSupport(const Support& s) {
+    QJsonObject o{{"contact_height_m", s.contactHeight}, {"encumbrance_m", s.encumbrance}};
+    if (s.steadyArm.mass != 0.0 || s.steadyArm.stiffness != 0.0)
+        o["steady_arm"] = QJsonObject{{"mass_kg", s.steadyArm.mass},
+                                      {"stiffness_N_per_m", s.steadyArm.stiffness}};
+    if (s.messengerSupport.fixed)
+        o["messenger_support"] = "fixed";
+    else
+        o["messenger_support"] = QJsonObject{{"stiffness_N_per_m", s.messengerSupport.stiffness}};
+    return o;
+}
+
+}  // namespace
+
+CaseReadResult caseFromJson(const QJsonObject& root) {
+    CaseReadResult r;
+    QStringList* errors = &r.errors;
+    SimulationCase& c = r.simulationCase;
+    Fields top(root, "case", errors);
+    if (top.string("format", "", true) != kFormat)
+        return r.errors.append(QStringLiteral("case: this is not a Catenaria case file (field "
+                                              "\"format\" must be \"%1\").")
+                                   .arg(kFormat)),
+               r;
+    const int version = static_cast<int>(top.number("format_version", 0, true));
+    if (version > kFormatVersion) {
+        r.errors.append(QStringLiteral("case: format version %1 is newer than this program "
+                                       "reads (%2); update Catenaria.")
+                            .arg(version)
+                            .arg(kFormatVersion));
+        return r;
+    }
+    c.name = top.string("name", "", true).toStdString();
+    c.description = top.string("description", "").toStdString();
+
+    std::map<QString, WireType> wires;
+    const QJsonArray wa = top.array("wire_types", true);
+    for (int i = 0; i < wa.size(); ++i) {
+        Fields f(wa[i].toObject(), QStringLiteral("wire type %1").arg(i + 1), errors);
+        WireType w;
+        w.name = f.string("name", "", true).toStdString();
+        w.linearMass = f.number("linear_mass_kg_per_m", 0.0, true);
+        w.ea = f.number("EA_N", 0.0);
+        w.ei = f.number("EI_Nm2", 0.0, true);
+        wires[QString::fromStdString(w.name)] = w;
+    }
+    std::map<QString, DropperType> droppers;
+    const QJsonArray da = top.array("dropper_types", true);
+    for (int i = 0; i < da.size(); ++i) {
+        Fields f(da[i].toObject(), QStringLiteral("dropper type %1").arg(i + 1), errors);
+        DropperType d;
+        d.name = f.string("name", "", true).toStdString();
+        d.stiffness = f.number("stiffness_N_per_m", 0.0);
+        d.ea = f.number("EA_N", 0.0);
+        if (d.stiffness == 0.0 && d.ea == 0.0)
+            f.error("give \"stiffness_N_per_m\" or \"EA_N\"");
+        d.linearMass = f.number("linear_mass_kg_per_m", 0.0, true);
+        d.clampMassContact = f.number("clamp_mass_contact_kg", 0.0, true);
+        d.clampMassMessenger = f.number("clamp_mass_messenger_kg", 0.0, true);
+        droppers[QString::fromStdString(d.name)] = d;
+    }
+    std::map<QString, PantographType> pantos;
+    const QJsonArray pa = top.array("pantograph_types", true);
+    for (int i = 0; i < pa.size(); ++i) {
+        Fields f(pa[i].toObject(), QStringLiteral("pantograph type %1").arg(i + 1), errors);
+        PantographType p;
+        p.name = f.string("name", "", true).toStdString();
+        p.masses = f.numbers("masses_kg", true);
+        p.stiffness = f.numbers("stiffness_N_per_m", true);
+        p.damping = f.numbers("damping_Ns_per_m", true);
+        p.staticForce = f.number("static_force_N", 0.0, true);
+        p.aeroCoefficient = f.number("aero_coefficient_Ns2_per_m2", 0.0);
+        p.aeroMass = static_cast<int>(f.number("aero_mass", 0.0));
+        p.contactZoneLength = f.number("contact_zone_m", 0.0);
+        if (f.has("contact_elements")) {
+            p.contactElements.clear();
+            const QJsonArray ce = f.array("contact_elements");
+            for (int j = 0; j < ce.size(); ++j) {
+                Fields cf(ce[j].toObject(),
+                          f.where() + QStringLiteral(", contact element %1").arg(j + 1), errors);
+                p.contactElements.push_back({cf.number("stiffness_N_per_m", 0.0)});
+            }
+        }
+        pantos[QString::fromStdString(p.name)] = p;
+    }
+
+    const QJsonArray ca = top.array("catenaries", true);
+    for (int i = 0; i < ca.size(); ++i) {
+        const QString cw = QStringLiteral("catenary %1").arg(i + 1);
+        Fields f(ca[i].toObject(), cw, errors);
+        Catenary cat;
+        cat.name = f.string("name", cw).toStdString();
+        cat.startX = f.number("start_x_m", 0.0);
+        auto wire = [&](const char* key, const QString& label) {
+            CatenaryWire w;
+            Fields wf(f.object(key, true), cw + ", " + label, errors);
+            const QString type = wf.string("type", "", true);
+            auto it = wires.find(type);
+            if (it == wires.end() && !type.isEmpty())
+                wf.error(
+                    QStringLiteral("wire type \"%1\" is not defined in \"wire_types\"").arg(type));
+            else if (it != wires.end())
+                w.type = it->second;
+            w.tension = wf.number("tension_N", 0.0, true);
+            return w;
+        };
+        cat.contactWire = wire("contact_wire", "contact wire");
+        cat.messengerWire = wire("messenger_wire", "messenger wire");
+        cat.rayleighAlpha = f.number("rayleigh_alpha_per_s", 0.0);
+        cat.rayleighBeta = f.number("rayleigh_beta_s", 0.0);
+        const QString ends = f.string("ends", "fixed");
+        if (ends == "anchor") {
+            cat.ends = LineEnd::Anchor;
+            cat.anchorDistance = f.number("anchor_distance_m", 0.0, true);
+            cat.anchorContactRise = f.number("anchor_contact_rise_m", 0.0);
+            cat.anchorMessengerRise = f.number("anchor_messenger_rise_m", 0.0);
+        } else if (ends != "fixed") {
+            f.error("field \"ends\" must be \"fixed\" or \"anchor\"");
+        }
+        const QJsonArray sa = f.array("spans", true);
+        for (int s = 0; s < sa.size(); ++s) {
+            const QString sw = cw + QStringLiteral(", span entry %1").arg(s + 1);
+            Fields sf(sa[s].toObject(), sw, errors);
+            Span span;
+            span.length = sf.number("length_m", 0.0, true);
+            span.presag = sf.number("presag_m", 0.0);
+            span.start =
+                readSupport(sf.object("start_support", true), sw + " start support", errors);
+            const QJsonArray dl = sf.array("droppers", true);
+            for (int d = 0; d < dl.size(); ++d) {
+                Fields df(dl[d].toObject(), sw + QStringLiteral(", dropper %1").arg(d + 1), errors);
+                Dropper dr;
+                dr.position = df.number("x_m", 0.0, true);
+                const QString type = df.string("type", "", true);
+                auto it = droppers.find(type);
+                if (it == droppers.end() && !type.isEmpty())
+                    df.error(QStringLiteral("dropper type \"%1\" is not defined in "
+                                            "\"dropper_types\"")
+                                 .arg(type));
+                else if (it != droppers.end())
+                    dr.type = it->second;
+                span.droppers.push_back(dr);
+            }
+            const int repeat = static_cast<int>(sf.number("repeat", 1.0));
+            if (repeat < 1 || repeat > 1000)
+                sf.error("field \"repeat\" must be within 1…1000");
+            for (int k = 0; k < std::clamp(repeat, 1, 1000); ++k)
+                cat.spans.push_back(span);
+        }
+        cat.lastSupport = readSupport(f.object("last_support", true), cw + " last support", errors);
+        c.catenaries.push_back(cat);
+    }
+
+    const QJsonArray ta = top.array("train", true);
+    for (int i = 0; i < ta.size(); ++i) {
+        Fields f(ta[i].toObject(), QStringLiteral("train pantograph %1").arg(i + 1), errors);
+        TrainPantograph tp;
+        const QString type = f.string("pantograph", "", true);
+        auto it = pantos.find(type);
+        if (it == pantos.end() && !type.isEmpty())
+            f.error(QStringLiteral("pantograph type \"%1\" is not defined in \"pantograph_types\"")
+                        .arg(type));
+        else if (it != pantos.end())
+            tp.type = it->second;
+        tp.offset = f.number("offset_m", 0.0);
+        c.train.push_back(tp);
+    }
+
+    Fields of(top.object("operation", true), "operation", errors);
+    c.operation.speed = kmhToMs(of.number("speed_kmh", 0.0, true));
+    c.operation.startX = of.number("start_x_m", 0.0, true);
+    c.operation.endX = of.number("end_x_m", 0.0, true);
+
+    Fields sf(top.object("solver"), "solver", errors);
+    const QString integ = sf.string("integrator", "implicit");
+    if (integ == "explicit")
+        c.solver.integrator = Integrator::Explicit;
+    else if (integ != "implicit")
+        sf.error("field \"integrator\" must be \"implicit\" or \"explicit\"");
+    c.solver.maxElementLength = sf.number("max_element_length_m", c.solver.maxElementLength);
+    c.solver.timeStep = sf.number("time_step_s", c.solver.timeStep);
+    const QString method = sf.string("contact_method", "penalty");
+    if (method == "lagrange")
+        c.solver.contact = ContactMethod::Lagrange;
+    else if (method != "penalty")
+        sf.error("field \"contact_method\" must be \"penalty\" or \"lagrange\"");
+    c.solver.contactStiffness = sf.number("contact_stiffness_N_per_m", c.solver.contactStiffness);
+    const QString mass = sf.string("implicit_mass", "consistent");
+    if (mass == "lumped")
+        c.solver.implicitMass = MassMatrix::Lumped;
+    else if (mass != "consistent")
+        sf.error("field \"implicit_mass\" must be \"consistent\" or \"lumped\"");
+    c.solver.hhtAlpha = sf.number("hht_alpha", 0.0);
+    c.solver.outputInterval = sf.number("output_interval_s", 0.0);
+    c.solver.snapshotRate = sf.number("snapshot_rate_hz", c.solver.snapshotRate);
+
+    Fields ef(top.object("evaluation", true), "evaluation", errors);
+    c.evaluation.windowStart = ef.number("window_start_m", 0.0, true);
+    c.evaluation.windowEnd = ef.number("window_end_m", 0.0, true);
+    c.evaluation.filterCutoff = ef.number("filter_cutoff_hz", 20.0);
+    c.evaluation.upliftSupports = ef.numbers("uplift_supports_m");
+
+    const QJsonArray pv = top.array("provenance");
+    for (int i = 0; i < pv.size(); ++i) {
+        Fields f(pv[i].toObject(), QStringLiteral("provenance entry %1").arg(i + 1), errors);
+        c.provenance.push_back({f.string("item", "", true).toStdString(),
+                                f.string("value", "", true).toStdString(),
+                                f.string("tag", "", true).toStdString()});
+    }
+
+    if (r.errors.isEmpty())
+        for (const auto& p : validateCase(c))
+            r.errors.append(QString::fromStdString(p));
+    return r;
+}
+
+CaseReadResult readCaseFile(const QString& path) {
+    CaseReadResult r;
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        r.errors.append(QStringLiteral("%1: cannot be read (%2).").arg(path, file.errorString()));
+        return r;
+    }
+    QJsonParseError pe;
+    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &pe);
+    if (pe.error != QJsonParseError::NoError || !doc.isObject()) {
+        r.errors.append(QStringLiteral("%1: not valid JSON at offset %2 (%3).")
+                            .arg(path)
+                            .arg(pe.offset)
+                            .arg(pe.errorString()));
+        return r;
+    }
+    return caseFromJson(doc.object());
+}
+
+QJsonObject caseToJson(const SimulationCase& c) {
+    QJsonObject root{{"format", kFormat},
+                     {"format_version", kFormatVersion},
+                     {"name", QString::fromStdString(c.name)},
+                     {"description", QString::fromStdString(c.description)}};
+    std::map<std::string, QJsonObject> wires, droppers, pantos;
+    QJsonArray cats;
+    for (const auto& cat : c.catenaries) {
+        for (const auto* w : {&cat.contactWire, &cat.messengerWire})
+            wires[w->type.name] = QJsonObject{{"name", QString::fromStdString(w->type.name)},
+                                              {"linear_mass_kg_per_m", w->type.linearMass},
+                                              {"EA_N", w->type.ea},
+                                              {"EI_Nm2", w->type.ei}};
+        QJsonArray spans;
+        for (const auto& s : cat.spans) {
+            QJsonArray dl;
+            for (const auto& d : s.droppers) {
+                droppers[d.type.name] =
+                    QJsonObject{{"name", QString::fromStdString(d.type.name)},
+                                {"stiffness_N_per_m", d.type.stiffness},
+                                {"EA_N", d.type.ea},
+                                {"linear_mass_kg_per_m", d.type.linearMass},
+                                {"clamp_mass_contact_kg", d.type.clampMassContact},
+                                {"clamp_mass_messenger_kg", d.type.clampMassMessenger}};
+                dl.append(QJsonObject{{"x_m", d.position},
+                                      {"type", QString::fromStdString(d.type.name)}});
+            }
+            spans.append(QJsonObject{{"length_m", s.length},
+                                     {"presag_m", s.presag},
+                                     {"start_support", writeSupport(s.start)},
+                                     {"droppers", dl}});
+        }
+        QJsonObject co{{"name", QString::fromStdString(cat.name)},
+                       {"start_x_m", cat.startX},
+                       {"contact_wire",
+                        QJsonObject{{"type", QString::fromStdString(cat.contactWire.type.name)},
+                                    {"tension_N", cat.contactWire.tension}}},
+                       {"messenger_wire",
+                        QJsonObject{{"type", QString::fromStdString(cat.messengerWire.type.name)},
+                                    {"tension_N", cat.messengerWire.tension}}},
+                       {"rayleigh_alpha_per_s", cat.rayleighAlpha},
+                       {"rayleigh_beta_s", cat.rayleighBeta},
+                       {"ends", cat.ends == LineEnd::Anchor ? "anchor" : "fixed"},
+                       {"spans", spans},
+                       {"last_support", writeSupport(cat.lastSupport)}};
+        if (cat.ends == LineEnd::Anchor) {
+            co["anchor_distance_m"] = cat.anchorDistance;
+            co["anchor_contact_rise_m"] = cat.anchorContactRise;
+            co["anchor_messenger_rise_m"] = cat.anchorMessengerRise;
+        }
+        cats.append(co);
+    }
+    QJsonArray train;
+    for (const auto& tp : c.train) {
+        const auto& p = tp.type;
+        QJsonArray ce;
+        for (const auto& e : p.contactElements)
+            ce.append(QJsonObject{{"stiffness_N_per_m", e.stiffness}});
+        auto arr = [](const std::vector<double>& v) {
+            QJsonArray a;
+            for (double x : v)
+                a.append(x);
+            return a;
+        };
+        pantos[p.name] = QJsonObject{{"name", QString::fromStdString(p.name)},
+                                     {"masses_kg", arr(p.masses)},
+                                     {"stiffness_N_per_m", arr(p.stiffness)},
+                                     {"damping_Ns_per_m", arr(p.damping)},
+                                     {"static_force_N", p.staticForce},
+                                     {"aero_coefficient_Ns2_per_m2", p.aeroCoefficient},
+                                     {"aero_mass", p.aeroMass},
+                                     {"contact_elements", ce},
+                                     {"contact_zone_m", p.contactZoneLength}};
+        train.append(
+            QJsonObject{{"pantograph", QString::fromStdString(p.name)}, {"offset_m", tp.offset}});
+    }
+    auto values = [](const std::map<std::string, QJsonObject>& m) {
+        QJsonArray a;
+        for (const auto& [k, v] : m)
+            a.append(v);
+        return a;
+    };
+    root["wire_types"] = values(wires);
+    root["dropper_types"] = values(droppers);
+    root["pantograph_types"] = values(pantos);
+    root["catenaries"] = cats;
+    root["train"] = train;
+    root["operation"] = QJsonObject{{"speed_kmh", msToKmh(c.operation.speed)},
+                                    {"start_x_m", c.operation.startX},
+                                    {"end_x_m", c.operation.endX}};
+    const auto& s = c.solver;
+    root["solver"] = QJsonObject{
+        {"integrator", s.integrator == Integrator::Explicit ? "explicit" : "implicit"},
+        {"max_element_length_m", s.maxElementLength},
+        {"time_step_s", s.timeStep},
+        {"contact_method", s.contact == ContactMethod::Lagrange ? "lagrange" : "penalty"},
+        {"contact_stiffness_N_per_m", s.contactStiffness},
+        {"implicit_mass", s.implicitMass == MassMatrix::Lumped ? "lumped" : "consistent"},
+        {"hht_alpha", s.hhtAlpha},
+        {"output_interval_s", s.outputInterval},
+        {"snapshot_rate_hz", s.snapshotRate}};
+    QJsonArray up;
+    for (double x : c.evaluation.upliftSupports)
+        up.append(x);
+    root["evaluation"] = QJsonObject{{"window_start_m", c.evaluation.windowStart},
+                                     {"window_end_m", c.evaluation.windowEnd},
+                                     {"filter_cutoff_hz", c.evaluation.filterCutoff},
+                                     {"uplift_supports_m", up}};
+    QJsonArray prov;
+    for (const auto& t : c.provenance)
+        prov.append(QJsonObject{{"item", QString::fromStdString(t.item)},
+                                {"value", QString::fromStdString(t.value)},
+                                {"tag", QString::fromStdString(t.tag)}});
+    root["provenance"] = prov;
+    return root;
+}
+
+bool writeCaseFile(const SimulationCase& c, const QString& path, QString* error) {
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+        if (error)
+            *error = QStringLiteral("%1: cannot be written (%2).").arg(path, file.errorString());
+        return false;
+    }
+    file.write(QJsonDocument(caseToJson(c)).toJson(QJsonDocument::Indented));
+    return true;
+}
+
+QString resolveCaseFile(const QString& nameOrPath) {
+    if (QFileInfo(nameOrPath).isFile())
+        return nameOrPath;
+    const QString bundled = QStringLiteral(":/cases/%1.json").arg(nameOrPath);
+    if (QFile::exists(bundled))
+        return bundled;
+    return {};
+}
+
+QStringList bundledCaseNames() {
+    QStringList names;
+    for (const QString& f : QDir(":/cases").entryList({"*.json"}, QDir::Files, QDir::Name))
+        names.append(QFileInfo(f).completeBaseName());
+    return names;
+}
+
+}  // namespace catenaria::db

@@ -1,0 +1,51 @@
+# Tests mirror the source tree; ctest labels: core, db, ui, app, slow.
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(core_tests ${CORE_TESTS})
+target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(core_tests PRIVATE catenaria_core Catch2::Catch2WithMain)
+target_compile_definitions(core_tests PRIVATE
+  CATENARIA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+catch_discover_tests(core_tests PROPERTIES LABELS core)
+
+# The numerical core must stay free of Qt: no Qt include under core/, no Qt in its link line.
+add_test(NAME core_is_qt_free
+         COMMAND ${CMAKE_COMMAND}
+                 -DCORE_DIR=${CMAKE_SOURCE_DIR}/core
+                 "-DCORE_LINKS=$<JOIN:$<TARGET_PROPERTY:catenaria_core,LINK_LIBRARIES>,;>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/core/check_core_is_qt_free.cmake)
+set_tests_properties(core_is_qt_free PROPERTIES LABELS core)
+
+if(NOT CATENARIA_CORE_ONLY)
+  file(GLOB DB_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/db/*.cpp)
+  add_executable(db_tests ${DB_TESTS})
+  target_include_directories(db_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(db_tests PRIVATE catenaria_db Catch2::Catch2WithMain)
+  target_compile_definitions(db_tests PRIVATE
+    CATENARIA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  catch_discover_tests(db_tests PROPERTIES LABELS db)
+
+  file(GLOB UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
+  add_executable(ui_tests ${UI_TESTS})
+  target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(ui_tests PRIVATE catenaria_ui Catch2::Catch2WithMain)
+  target_compile_definitions(ui_tests PRIVATE
+    CATENARIA_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+  catch_discover_tests(ui_tests PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
+  # The command line, run as a user would (no display).
+  add_test(NAME app_cli
+           COMMAND ${CMAKE_COMMAND}
+                   -DCLI=$<TARGET_FILE:catenaria-cli>
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/app_cli
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.cmake)
+  set_tests_properties(app_cli PROPERTIES LABELS app ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=")
+endif()
+
+# The check above must be able to fail: on a fixture that includes a Qt header it does.
+add_test(NAME core_is_qt_free_detects_qt
+         COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/core/fixture_with_qt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/core/check_core_is_qt_free.cmake)
+set_tests_properties(core_is_qt_free_detects_qt PROPERTIES LABELS core WILL_FAIL TRUE)
