@@ -1,0 +1,73 @@
+// Exact treatment of the few non-linear elements (slack droppers, contacts) on top of a linear
+// system factorized once: low-rank corrections solved by an active-set iteration.
+//
+// With A the (effective) matrix and r the right-hand side, the solution is
+//   u = u_lin − c·Σ xᵢ zᵢ,  u_lin = A⁻¹r,  zᵢ = A⁻¹bᵢ,
+// and sᵢ = bᵢᵀu = sᵢ,lin − c·Σⱼ Gᵢⱼ xⱼ with Gᵢⱼ = bᵢᵀzⱼ. Each element's law (contact_law.hpp) is
+// piecewise linear; guessing which piece holds (the active set) turns it into a small dense
+// linear system over the active elements; the guess is corrected until it is consistent
+// (a semismooth Newton iteration; for these P-matrix problems it ends in a few rounds).
+// zᵢ of fixed elements (droppers) is cached; contact vectors change every step.
+#pragma once
+
+#include <Eigen/Dense>
+#include <functional>
+#include <unordered_map>
+#include <vector>
+
+#include "dynamics/contact_law.hpp"
+
+namespace catenaria::dynamics {
+
+using Vector = Eigen::VectorXd;
+
+// A sparse vector over the global DOFs.
+struct SparseVector {
+    std::vector<int> index;
+    std::vector<double> value;
+    double dot(const Vector& u) const {
+        double s = 0.0;
+        for (std::size_t k = 0; k < index.size(); ++k)
+            s += value[k] * u[index[k]];
+        return s;
+    }
+    void addTo(Vector& u, double a) const {
+        for (std::size_t k = 0; k < index.size(); ++k)
+            u[index[k]] += a * value[k];
+    }
+};
+
+struct NonlinearElement {
+    SparseVector b;
+    ScalarLaw law;
+    int cacheKey = -1;  // >= 0: b never changes, zᵢ may be cached under this key
+};
+
+class ActiveSetSolver {
+  public:
+    using Solve = std::function<void(Vector&)>;  // in place: v ← A⁻¹v
+    ActiveSetSolver() = default;
+    ActiveSetSolver(Solve solve, int size, double scale) { reset(std::move(solve), size, scale); }
+    void reset(Solve solve, int size, double scale);
+
+    // Solves for the element forces x given u_lin; `active` carries the active set from the
+    // previous call (resized as needed). On return u holds the corrected solution.
+    // Throws RunError when the iteration does not settle.
+    void solve(const std::vector<NonlinearElement>& elements, Vector& u, std::vector<char>& active,
+               std::vector<double>& x);
+
+    int lastIterations() const { return m_iterations; }
+    long solvesDone() const { return m_solves; }
+
+  private:
+    const Vector& z(const NonlinearElement& e, int i);
+    Solve m_solve;
+    int m_size = 0;
+    double m_scale = 1.0;
+    std::unordered_map<int, Vector> m_cache;
+    std::vector<Vector> m_scratch;
+    int m_iterations = 0;
+    long m_solves = 0;
+};
+
+}  // namespace catenaria::dynamics

@@ -1,0 +1,118 @@
+// Explicit central differences (the paper's method, §4) on the lumped mass M (diagonal):
+//   a_n = M⁻¹ (f − K u_n − C v_{n−½} − F_nl(u_n)),  v_{n+½} = v_{n−½} + dt a_n,
+//   u_{n+1} = u_n + dt v_{n+½}.
+// Damping uses the half-step velocity (explicit). Slack droppers and penalty contact are forces
+// of u_n; Lagrange contact is enforced at t_{n+1} by forward-increment multipliers: the
+// correction u_{n+1} −= dt² M⁻¹ Σ λᵢ bᵢ solved by the same active-set iteration.
+#include <cmath>
+#include <sstream>
+
+#include "dynamics/time_integrator.hpp"
+#include "model/validation.hpp"
+
+namespace catenaria::dynamics {
+namespace {
+
+class CentralDifference final : public TimeIntegrator {
+  public:
+    void init(const System& sys, double dt, State& s, const ContactProvider& contacts) override {
+        if (sys.lumpedMass().size() != sys.size())
+            throw RunError("central differences need the lumped mass matrix.");
+        m_sys = &sys;
+        m_dt = dt;
+        m_limit = stableTimeStep(sys);
+        if (dt > m_limit) {
+            std::ostringstream o;
+            o.precision(4);
+            o << "solver: the time step " << dt * 1e3 << " ms is above the stable limit of the "
+              << "explicit integrator for this model (" << m_limit * 1e3
+              << " ms); choose at most that or the implicit integrator.";
+            throw InputError(o.str());
+        }
+        m_invM = sys.lumpedMass().cwiseInverse();
+        m_solver.reset([this](Vector& v) { v.array() *= m_invM.array(); }, sys.size(), dt * dt);
+        m_nDroppers = static_cast<int>(sys.droppers().size());
+        forcesAt(s, contacts, m_forces);
+        // v holds v_{−½} = v_0 − dt/2 a_0 for the leapfrog start.
+        s.v -= 0.5 * dt * s.a;
+    }
+
+    void step(State& s, const ContactProvider& contacts, std::vector<double>& forces) override {
+        const System& sys = *m_sys;
+        // a_n from the forces at u_n.
+        m_r = sys.load() - m_fnl;
+        m_r.noalias() -= sys.stiffness() * s.u;
+        m_r.noalias() -= sys.damping() * s.v;
+        s.a = m_r.cwiseProduct(m_invM);
+        s.v += m_dt * s.a;
+        s.u += m_dt * s.v;
+        s.t += m_dt;
+        forcesAt(s, contacts, forces);
+    }
+
+    std::string describe() const override {
+        std::ostringstream o;
+        o.precision(4);
+        o << "central differences, lumped mass, stable limit " << m_limit * 1e3 << " ms";
+        return o.str();
+    }
+
+    int slackDroppers() const override { return m_slack; }
+
+  private:
+    // Non-linear forces at the current u (and the Lagrange correction of u at this time).
+    void forcesAt(State& s, const ContactProvider& contacts, std::vector<double>& out) {
+        contacts(s.t, m_contacts);
+        m_fnl.setZero(m_sys->size());
+        m_slack = 0;
+        const auto& dr = m_sys->droppers();
+        for (const auto& d : dr) {
+            const double x = lawForce(d.law, d.b.dot(s.u));
+            if (x != 0.0) {
+                d.b.addTo(m_fnl, x);
+                ++m_slack;
+            }
+        }
+        out.assign(m_contacts.size(), 0.0);
+        m_lagrange.clear();
+        m_lagrangeSlot.clear();
+        for (std::size_t k = 0; k < m_contacts.size(); ++k) {
+            const auto& c = m_contacts[k];
+            if (c.law.kind == LawKind::Lagrange) {
+                m_lagrange.push_back(c);
+                m_lagrangeSlot.push_back(static_cast<int>(k));
+                continue;
+            }
+            out[k] = lawForce(c.law, c.b.dot(s.u));
+            if (out[k] != 0.0)
+                c.b.addTo(m_fnl, out[k]);
+        }
+        if (!m_lagrange.empty()) {
+            const Vector before = s.u;
+            m_solver.solve(m_lagrange, s.u, m_active, m_x);
+            s.v += (s.u - before) / m_dt;  // the correction belongs to the last half step
+            for (std::size_t i = 0; i < m_lagrange.size(); ++i) {
+                // λ acted over the step as an impulse dt²·λ on u: as a force it is λ.
+                out[m_lagrangeSlot[i]] = m_x[i];
+            }
+        }
+    }
+
+    const System* m_sys = nullptr;
+    double m_dt = 0.0, m_limit = 0.0;
+    Vector m_invM, m_fnl, m_r;
+    ActiveSetSolver m_solver;
+    std::vector<NonlinearElement> m_contacts, m_lagrange;
+    std::vector<int> m_lagrangeSlot;
+    std::vector<char> m_active;
+    std::vector<double> m_x, m_forces;
+    int m_nDroppers = 0, m_slack = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<TimeIntegrator> makeCentralDifference() {
+    return std::make_unique<CentralDifference>();
+}
+
+}  // namespace catenaria::dynamics

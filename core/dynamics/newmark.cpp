@@ -1,0 +1,160 @@
+// Newmark / HHT-α with one factorization of the effective matrix; slack droppers and contact
+// are exact through low-rank corrections (active_set.hpp).
+//
+// HHT-α (α ≤ 0, β = (1−α)²/4, γ = (1−2α)/2):
+//   M a₁ + (1+α)(C v₁ + K u₁ + F_nl,1) − α(C v₀ + K u₀ + F_nl,0) = f,
+//   a₁ = c0 (u₁ − u₀) − c1 v₀ − c2 a₀,  v₁ = c3 (u₁ − u₀) − c4 v₀ − c5 a₀,
+// so K_eff u₁ = f + M p + (1+α) C q + α (C v₀ + K u₀ + F_nl,0) − (1+α) F_nl,1 with
+//   K_eff = c0 M + (1+α)(c3 C + K), p = c0 u₀ + c1 v₀ + c2 a₀, q = c3 u₀ + c4 v₀ + c5 a₀.
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "dynamics/time_integrator.hpp"
+#include "linalg/sparse_factor.hpp"
+#include "model/validation.hpp"
+
+namespace catenaria::dynamics {
+namespace {
+
+class Newmark final : public TimeIntegrator {
+  public:
+    explicit Newmark(double alpha) : m_alpha(alpha) {}
+
+    void init(const System& sys, double dt, State& s, const ContactProvider& contacts) override {
+        m_sys = &sys;
+        m_dt = dt;
+        m_beta = 0.25 * (1.0 - m_alpha) * (1.0 - m_alpha);
+        m_gamma = 0.5 - m_alpha;
+        c0 = 1.0 / (m_beta * dt * dt);
+        c1 = 1.0 / (m_beta * dt);
+        c2 = 0.5 / m_beta - 1.0;
+        c3 = m_gamma / (m_beta * dt);
+        c4 = m_gamma / m_beta - 1.0;
+        c5 = dt * (0.5 * m_gamma / m_beta - 1.0);
+        const double w = 1.0 + m_alpha;
+        SparseMatrix keff = c0 * sys.mass() + w * (c3 * sys.damping() + sys.stiffness());
+        keff.makeCompressed();
+        chooseFactor(keff);
+        m_solver.reset([this](Vector& v) { m_factor.solveInPlace(v); }, sys.size(), w);
+        m_elements = sys.droppers();
+        m_nDroppers = static_cast<int>(m_elements.size());
+        contacts(s.t, m_contacts);
+        m_elements.insert(m_elements.end(), m_contacts.begin(), m_contacts.end());
+        m_fnl = Vector::Zero(sys.size());
+        m_rhs.resize(sys.size());
+    }
+
+    void step(State& s, const ContactProvider& contacts, std::vector<double>& forces) override {
+        const System& sys = *m_sys;
+        const double w = 1.0 + m_alpha;
+        m_p = c0 * s.u + c1 * s.v + c2 * s.a;
+        m_q = w * (c3 * s.u + c4 * s.v + c5 * s.a);
+        m_rhs = sys.load();
+        m_rhs.noalias() += sys.mass() * m_p;
+        if (m_alpha != 0.0) {
+            m_q.noalias() += m_alpha * s.v;
+            m_rhs.noalias() += m_alpha * (sys.stiffness() * s.u + m_fnl);
+        }
+        m_rhs.noalias() += sys.damping() * m_q;
+        m_factor.solveInPlace(m_rhs);  // u_lin
+
+        contacts(s.t + m_dt, m_contacts);
+        std::copy(m_contacts.begin(), m_contacts.end(), m_elements.begin() + m_nDroppers);
+        m_solver.solve(m_elements, m_rhs, m_active, m_x);
+
+        // F_nl at t + dt (kept for HHT's α term).
+        if (m_alpha != 0.0) {
+            m_fnl.setZero();
+            for (std::size_t i = 0; i < m_elements.size(); ++i)
+                if (m_x[i] != 0.0)
+                    m_elements[i].b.addTo(m_fnl, m_x[i]);
+        }
+        const Vector du = m_rhs - s.u;
+        const Vector aNew = c0 * du - c1 * s.v - c2 * s.a;
+        s.v += m_dt * ((1.0 - m_gamma) * s.a + m_gamma * aNew);
+        s.a = aNew;
+        s.u = m_rhs;
+        s.t += m_dt;
+        forces.assign(m_x.begin() + m_nDroppers, m_x.end());
+    }
+
+    std::string describe() const override {
+        std::ostringstream o;
+        o << (m_alpha == 0.0 ? "Newmark average acceleration" : "HHT-alpha");
+        if (m_alpha != 0.0)
+            o << " (alpha " << m_alpha << ")";
+        o << ", " << linalg::backendName(m_factor.backend()) << ", nnz(L) " << m_factor.nnzL();
+        return o.str();
+    }
+
+    int slackDroppers() const override {
+        int n = 0;
+        for (int i = 0; i < m_nDroppers && i < static_cast<int>(m_x.size()); ++i)
+            n += m_x[i] > 0.0;
+        return n;
+    }
+
+  private:
+    // Eigen's simplicial LDLᵀ or CHOLMOD, whichever solves faster on this matrix.
+    void chooseFactor(const SparseMatrix& keff) {
+        using Clock = std::chrono::steady_clock;
+        double best = 1e300;
+        for (auto b : {linalg::FactorBackend::EigenNatural, linalg::FactorBackend::Cholmod}) {
+            linalg::SparseFactor f(b);
+            if (!f.factorize(keff))
+                continue;
+            Vector v = Vector::Ones(keff.rows());
+            const auto t0 = Clock::now();
+            for (int i = 0; i < 20; ++i)
+                f.solveInPlace(v);
+            const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+            if (t < best) {
+                best = t;
+                m_factor = std::move(f);
+            }
+        }
+        if (best == 1e300)
+            throw RunError(
+                "the effective matrix of the implicit integrator is not positive "
+                "definite.");
+    }
+
+    const System* m_sys = nullptr;
+    double m_alpha, m_beta = 0.25, m_gamma = 0.5, m_dt = 0.0;
+    double c0 = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0, c5 = 0;
+    linalg::SparseFactor m_factor;
+    ActiveSetSolver m_solver;
+    std::vector<NonlinearElement> m_elements, m_contacts;
+    int m_nDroppers = 0;
+    std::vector<char> m_active;
+    std::vector<double> m_x;
+    Vector m_fnl, m_rhs, m_p, m_q;
+};
+
+}  // namespace
+
+std::unique_ptr<TimeIntegrator> makeNewmark(double hhtAlpha) {
+    return std::make_unique<Newmark>(hhtAlpha);
+}
+
+Vector staticEquilibrium(const System& sys, const ContactProvider& contacts,
+                         std::vector<double>* contactForces) {
+    linalg::SparseFactor f;
+    if (!f.factorize(sys.stiffness()))
+        throw RunError("the system's stiffness matrix is not positive definite.");
+    ActiveSetSolver solver([&f](Vector& v) { f.solveInPlace(v); }, sys.size(), 1.0);
+    std::vector<NonlinearElement> el = sys.droppers(), cs;
+    const std::size_t nd = el.size();
+    contacts(0.0, cs);
+    el.insert(el.end(), cs.begin(), cs.end());
+    Vector u = f.solve(sys.load());
+    std::vector<char> active;
+    std::vector<double> x;
+    solver.solve(el, u, active, x);
+    if (contactForces)
+        contactForces->assign(x.begin() + static_cast<long>(nd), x.end());
+    return u;
+}
+
+}  // namespace catenaria::dynamics

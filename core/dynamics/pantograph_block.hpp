@@ -1,0 +1,22 @@
+// Lumped-mass pantograph block of the global system (paper eq. 14–16): masses in a chain,
+// head first; spring/damper i joins mass i and i+1, the last joins the lowest mass to the roof.
+// DOFs are the masses' heights above the spring datum (m), where every spring is unstressed.
+// The massless contact elements of eq. 16 are condensed into the contact law (contact_law.hpp).
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "model/pantograph.hpp"
+
+namespace catenaria::dynamics {
+
+struct PantographBlock {
+    Eigen::MatrixXd stiffness;  // N/m
+    Eigen::MatrixXd damping;    // N·s/m
+    Eigen::VectorXd mass;       // kg (diagonal)
+    Eigen::VectorXd load;       // N: static uplift on the lowest mass, aerodynamic c·v²
+};
+
+PantographBlock buildPantographBlock(const PantographType& p, double speed);
+
+}  // namespace catenaria::dynamics

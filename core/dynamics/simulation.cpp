@@ -1,0 +1,254 @@
+#include "dynamics/simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "dynamics/system.hpp"
+#include "dynamics/time_integrator.hpp"
+#include "model/validation.hpp"
+#include "statics/line_statics.hpp"
+
+namespace catenaria::dynamics {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string fmt(double v, int prec) {
+    std::ostringstream o;
+    o.setf(std::ios::fixed);
+    o.precision(prec);
+    o << v;
+    return o.str();
+}
+
+}  // namespace
+
+SimulationResult runSimulation(const SimulationCase& c, const ProgressCallback& progress) {
+    const auto wall0 = Clock::now();
+    requireValid(validateCase(c));
+    const auto st = statics::solveLineStatics(c);
+    const double staticsSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+    const bool expl = c.solver.integrator == Integrator::Explicit;
+    const MassMatrix massKind = expl ? MassMatrix::Lumped : c.solver.implicitMass;
+    const System sys(c, st, massKind);
+    const int nPanto = static_cast<int>(c.train.size());
+
+    // Contact slots: pantograph p, element j; positions move at constant speed.
+    std::vector<std::pair<int, int>> slots;
+    for (int p = 0; p < nPanto; ++p)
+        for (int j = 0; j < static_cast<int>(c.train[p].type.contactElements.size()); ++j)
+            slots.emplace_back(p, j);
+    const double v = c.operation.speed;
+    auto headX = [&](int p, double t) { return c.operation.startX - c.train[p].offset + v * t; };
+    ContactProvider contacts = [&](double t, std::vector<NonlinearElement>& out) {
+        out.resize(slots.size());
+        for (std::size_t k = 0; k < slots.size(); ++k) {
+            const auto [p, j] = slots[k];
+            if (!sys.contactElement(p, j, headX(p, t), out[k])) {
+                // Off this wire: the element rides with the head and never touches.
+                out[k].b.index = {sys.pantographs()[p].first};
+                out[k].b.value = {1.0};
+                out[k].law = {LawKind::Penalty, 0.0, std::numeric_limits<double>::infinity()};
+                out[k].cacheKey = -1;
+            }
+        }
+    };
+
+    SimulationResult r;
+    r.staticsSeconds = staticsSeconds;
+    r.dofs = sys.size();
+    r.speed = v;
+    const double duration = (c.operation.endX - c.operation.startX) / v;
+    double dt = c.solver.timeStep;
+    if (expl) {
+        r.stableTimeStep = stableTimeStep(sys);
+        if (dt == 0.0)
+            dt = 0.9 * r.stableTimeStep;
+    }
+    const long steps = std::max<long>(1, std::lround(duration / dt));
+    dt = duration / steps;  // land exactly on the end position
+    r.timeStep = dt;
+
+    std::unique_ptr<TimeIntegrator> integ =
+        expl ? makeCentralDifference() : makeNewmark(c.solver.hhtAlpha);
+
+    // The pressed static equilibrium: no spurious transient at the start.
+    State s;
+    std::vector<double> forces;
+    s.u = staticEquilibrium(sys, contacts, &forces);
+    s.v = Vector::Zero(sys.size());
+    s.a = Vector::Zero(sys.size());
+    s.t = 0.0;
+    integ->init(sys, dt, s, contacts);
+    r.integratorDescription = integ->describe();
+
+    // Output layout.
+    const int outputEvery =
+        c.solver.outputInterval > 0.0
+            ? std::max(1, static_cast<int>(std::lround(c.solver.outputInterval / dt)))
+            : 1;
+    const int snapshotEvery =
+        c.solver.snapshotRate > 0.0
+            ? std::max(1, static_cast<int>(std::lround(1.0 / (c.solver.snapshotRate * dt))))
+            : 0;
+    r.pantographs.resize(nPanto);
+    for (int p = 0; p < nPanto; ++p) {
+        auto& ps = r.pantographs[p];
+        ps.contacts.resize(c.train[p].type.contactElements.size());
+        for (std::size_t j = 0; j < ps.contacts.size(); ++j)
+            ps.contacts[j].catenary = static_cast<int>(j);
+        ps.massHeight.resize(c.train[p].type.masses.size());
+    }
+    std::vector<int> supportDof;
+    for (int cat = 0; cat < static_cast<int>(st.catenaries.size()); ++cat) {
+        const auto sx = c.catenaries[cat].supportPositions();
+        for (int sIdx = 0; sIdx < static_cast<int>(sx.size()); ++sIdx) {
+            r.supportX.push_back(sx[sIdx]);
+            r.supportCatenary.push_back(cat);
+            supportDof.push_back(sys.contactSupportDof(cat, sIdx));
+        }
+    }
+    r.supportUplift.resize(supportDof.size());
+    std::vector<std::vector<int>> gridNodes(st.catenaries.size());
+    for (std::size_t cat = 0; cat < st.catenaries.size(); ++cat) {
+        const auto& mesh = *st.catenaries[cat].mesh;
+        const int stride =
+            std::max(1, (mesh.nodeCount() + kMaxSnapshotPoints - 1) / kMaxSnapshotPoints);
+        CatenarySnapshotGrid g;
+        for (int n = 0; n < mesh.nodeCount(); n += stride)
+            gridNodes[cat].push_back(n);
+        if (gridNodes[cat].back() != mesh.nodeCount() - 1)
+            gridNodes[cat].push_back(mesh.nodeCount() - 1);
+        for (int n : gridNodes[cat]) {
+            g.x.push_back(mesh.x(n));
+            g.staticContact.push_back(st.catenaries[cat].design.staticState[fem::fullIndex(
+                n, fem::Wire::Contact, false)]);
+            g.staticMessenger.push_back(st.catenaries[cat].design.staticState[fem::fullIndex(
+                n, fem::Wire::Messenger, false)]);
+        }
+        r.grids.push_back(g);
+    }
+    const std::size_t reserve = static_cast<std::size_t>(steps) + 1;
+    r.time.reserve(reserve);
+    for (auto& ps : r.pantographs) {
+        ps.position.reserve(reserve);
+        ps.totalForce.reserve(reserve);
+        for (auto& cs : ps.contacts)
+            cs.force.reserve(reserve);
+    }
+
+    auto record = [&](long step) {
+        r.time.push_back(s.t);
+        std::size_t k = 0;
+        for (int p = 0; p < nPanto; ++p) {
+            auto& ps = r.pantographs[p];
+            ps.position.push_back(headX(p, s.t));
+            double total = 0.0;
+            for (auto& cs : ps.contacts) {
+                cs.force.push_back(forces[k]);
+                total += forces[k++];
+            }
+            ps.totalForce.push_back(total);
+        }
+        if (step % outputEvery == 0) {
+            r.outputIndex.push_back(static_cast<int>(step));
+            for (int p = 0; p < nPanto; ++p) {
+                auto& ps = r.pantographs[p];
+                const auto& pd = sys.pantographs()[p];
+                for (int m = 0; m < pd.count; ++m)
+                    ps.massHeight[m].push_back(s.u[pd.first + m]);
+                const double x = headX(p, s.t);
+                const auto& mesh = *st.catenaries[0].mesh;
+                const bool on = x >= mesh.x(0) && x <= mesh.x(mesh.nodeCount() - 1);
+                ps.contactHeight.push_back(on ? sys.contactWireHeight(0, x, s.u) : std::nan(""));
+                ps.staticContactHeight.push_back(on ? sys.contactWireHeight(0, x, Vector())
+                                                    : std::nan(""));
+            }
+            for (std::size_t i = 0; i < supportDof.size(); ++i)
+                r.supportUplift[i].push_back(supportDof[i] >= 0 ? s.u[supportDof[i]] : 0.0);
+        }
+        if (snapshotEvery > 0 && step % snapshotEvery == 0) {
+            Snapshot snap;
+            snap.time = s.t;
+            for (std::size_t cat = 0; cat < st.catenaries.size(); ++cat) {
+                const auto& mesh = *st.catenaries[cat].mesh;
+                const int o = sys.catenaryOffset(static_cast<int>(cat));
+                std::vector<float> cw, mw;
+                for (std::size_t g = 0; g < gridNodes[cat].size(); ++g) {
+                    const int n = gridNodes[cat][g];
+                    const int dc = mesh.dof(n, fem::Wire::Contact, false);
+                    const int dm = mesh.dof(n, fem::Wire::Messenger, false);
+                    cw.push_back(static_cast<float>(r.grids[cat].staticContact[g] +
+                                                    (dc >= 0 ? s.u[o + dc] : 0.0)));
+                    mw.push_back(static_cast<float>(r.grids[cat].staticMessenger[g] +
+                                                    (dm >= 0 ? s.u[o + dm] : 0.0)));
+                }
+                snap.contactWire.push_back(std::move(cw));
+                snap.messengerWire.push_back(std::move(mw));
+            }
+            for (int p = 0; p < nPanto; ++p) {
+                const auto& pd = sys.pantographs()[p];
+                std::vector<float> m;
+                for (int i = 0; i < pd.count; ++i)
+                    m.push_back(static_cast<float>(sys.datum() + s.u[pd.first + i]));
+                snap.pantographMass.push_back(std::move(m));
+                snap.pantographX.push_back(static_cast<float>(headX(p, s.t)));
+            }
+            r.snapshots.push_back(std::move(snap));
+        }
+    };
+
+    record(0);
+    const long progressEvery = std::max<long>(1, steps / 200);
+    for (long step = 1; step <= steps; ++step) {
+        integ->step(s, contacts, forces);
+        r.maxSlackDroppers = std::max(r.maxSlackDroppers, integ->slackDroppers());
+        // Blow-up: a force or a pantograph height that is not finite or absurd.
+        bool bad = false;
+        for (double f : forces)
+            bad |= !std::isfinite(f) || f > 1e6;
+        for (const auto& pd : sys.pantographs())
+            bad |= !std::isfinite(s.u[pd.first]) || std::abs(s.u[pd.first]) > 5.0;
+        if (bad || (step % 64 == 0 && !std::isfinite(s.u.squaredNorm())))
+            throw RunError("numerical blow-up at t = " + fmt(s.t, 4) +
+                           " s (leading pantograph at " + fmt(headX(0, s.t), 2) +
+                           " m); reduce the time step or check the model.");
+        record(step);
+        if (progress && (step % progressEvery == 0 || step == steps)) {
+            Progress pr;
+            pr.fraction = static_cast<double>(step) / steps;
+            pr.position = headX(0, s.t);
+            pr.simulatedTime = s.t;
+            pr.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+            if (!progress(pr)) {
+                r.status = SimulationResult::Status::Cancelled;
+                break;
+            }
+        }
+    }
+    r.steps = static_cast<long>(r.time.size()) - 1;
+    r.simulatedTime = s.t;
+    r.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+    // Statistics (EN 50318): filtered over the whole run, evaluated in the window.
+    const double fs = 1.0 / dt;
+    const auto& e = c.evaluation;
+    for (auto& ps : r.pantographs) {
+        for (auto& cs : ps.contacts)
+            cs.stats = post::contactStatistics(cs.force, ps.position, fs, e.filterCutoff,
+                                               e.windowStart, e.windowEnd, &cs.filtered);
+        ps.totalStats = post::contactStatistics(ps.totalForce, ps.position, fs, e.filterCutoff,
+                                                e.windowStart, e.windowEnd, &ps.totalFiltered);
+    }
+    for (double xs : e.upliftSupports)
+        for (std::size_t i = 0; i < r.supportX.size(); ++i)
+            if (std::abs(r.supportX[i] - xs) < 1e-3)
+                for (double u : r.supportUplift[i])
+                    r.maxUpliftAtEvaluatedSupports = std::max(r.maxUpliftAtEvaluatedSupports, u);
+    return r;
+}
+
+}  // namespace catenaria::dynamics

@@ -1,0 +1,90 @@
+// A dynamic run: statics, the pressed static equilibrium, time integration from the start to
+// the end position at constant speed, time series, EN 50318 statistics.
+//
+// Options / Summary / callback, as the style notes ask: runSimulation() validates the case
+// (InputError), calls `progress` every few steps (return false to cancel: the run stops with
+// status Cancelled) and returns the result. Thread-safe for distinct cases (no shared state).
+//
+// Memory: the contact force and the pantograph motion are stored at every step (the filter
+// needs them: 8 bytes × slots per step), the support uplift and contact-point heights at the
+// output interval, wire profiles only at the snapshot rate and decimated to at most
+// kMaxSnapshotPoints per wire, so long lines stay bounded.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "model/simulation_case.hpp"
+#include "post/statistics.hpp"
+
+namespace catenaria::dynamics {
+
+inline constexpr int kMaxSnapshotPoints = 4000;
+
+struct Progress {
+    double fraction = 0.0;       // 0…1 of the run
+    double position = 0.0;       // m, leading pantograph
+    double simulatedTime = 0.0;  // s
+    double wallSeconds = 0.0;
+};
+using ProgressCallback = std::function<bool(const Progress&)>;
+
+struct ContactSeries {
+    int catenary = 0;              // the wire this contact element touches
+    std::vector<double> force;     // N at every step (raw)
+    std::vector<double> filtered;  // N, 0–fc zero-phase
+    post::ContactStatistics stats;
+};
+
+struct PantographSeries {
+    std::vector<double> position;       // m at every step
+    std::vector<double> totalForce;     // N, sum over contact elements, every step
+    std::vector<double> totalFiltered;  // N
+    post::ContactStatistics totalStats;
+    std::vector<ContactSeries> contacts;          // one per contact element
+    std::vector<std::vector<double>> massHeight;  // per mass, m above datum, every output sample
+    std::vector<double> contactHeight;  // m absolute, wire height under the head, output samples
+    std::vector<double> staticContactHeight;  // m absolute, static wire height there
+};
+
+struct Snapshot {
+    double time = 0.0;
+    std::vector<std::vector<float>> contactWire;     // per catenary, absolute heights (m) at
+    std::vector<std::vector<float>> messengerWire;   // the grid points of that catenary
+    std::vector<std::vector<float>> pantographMass;  // per pantograph, per mass, m absolute
+    std::vector<float> pantographX;                  // per pantograph, m
+};
+
+struct CatenarySnapshotGrid {
+    std::vector<double> x;  // snapshot points (a subset of the nodes)
+    std::vector<double> staticContact, staticMessenger;
+};
+
+struct SimulationResult {
+    enum class Status { Done, Cancelled };
+    Status status = Status::Done;
+    std::string integratorDescription;
+    double timeStep = 0.0;        // s
+    double stableTimeStep = 0.0;  // s (explicit only)
+    double simulatedTime = 0.0;   // s
+    double wallSeconds = 0.0;     // solver only (statics + integration)
+    double staticsSeconds = 0.0;
+    long steps = 0;
+    int dofs = 0;
+    double speed = 0.0;
+    std::vector<double> time;      // s at every step
+    std::vector<int> outputIndex;  // step index of each output sample
+    std::vector<PantographSeries> pantographs;
+    std::vector<double> supportX;  // m, every support of every catenary
+    std::vector<int> supportCatenary;
+    std::vector<std::vector<double>> supportUplift;  // per support, m, output samples
+    double maxUpliftAtEvaluatedSupports = 0.0;       // m (evaluation.upliftSupports)
+    std::vector<CatenarySnapshotGrid> grids;         // per catenary
+    std::vector<Snapshot> snapshots;
+    int maxSlackDroppers = 0;
+};
+
+SimulationResult runSimulation(const SimulationCase& c, const ProgressCallback& progress = {});
+
+}  // namespace catenaria::dynamics

@@ -1,0 +1,53 @@
+// One stepping interface for both integrators.
+//
+// Contract: init() receives the system, the step dt and the initial state (an equilibrium:
+// u from the statics, v = a = 0) and prepares everything a run needs (factorizations, stable
+// step check). step() advances the state by dt: on entry s holds time t, on return t + dt with
+// u, v, a at t + dt and contactForces[k] the force of contact slot k at t + dt (N, ≥ 0).
+// Contact slots come from the ContactProvider at any time the integrator asks for.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dynamics/system.hpp"
+
+namespace catenaria::dynamics {
+
+struct State {
+    Vector u, v, a;
+    double t = 0.0;
+};
+
+// Fills `contacts` with one element per contact slot at time t (the same count every call).
+using ContactProvider = std::function<void(double t, std::vector<NonlinearElement>& contacts)>;
+
+class TimeIntegrator {
+  public:
+    virtual ~TimeIntegrator() = default;
+    virtual void init(const System& system, double dt, State& s,
+                      const ContactProvider& contacts) = 0;
+    virtual void step(State& s, const ContactProvider& contacts,
+                      std::vector<double>& contactForces) = 0;
+    virtual std::string describe() const = 0;
+    // Dropper slots currently slack (for output).
+    virtual int slackDroppers() const = 0;
+};
+
+// Newmark / HHT-α (α ∈ [−1/3, 0]; 0 = average acceleration), effective matrix factorized once.
+std::unique_ptr<TimeIntegrator> makeNewmark(double hhtAlpha);
+// Explicit central differences on the lumped mass; refuses dt above the stable limit.
+std::unique_ptr<TimeIntegrator> makeCentralDifference();
+
+// Stable time step of central differences for the system with its lumped mass, including the
+// contact penalty and the stiffness-proportional damping: dt ≤ (2/ω)(√(1+ξ²) − ξ), s.
+double stableTimeStep(const System& system);
+
+// Static equilibrium of the system under its loads with the contact slots at time 0 (the
+// pantographs pressed at their start positions, droppers tension-only): u.
+Vector staticEquilibrium(const System& system, const ContactProvider& contacts,
+                         std::vector<double>* contactForces = nullptr);
+
+}  // namespace catenaria::dynamics
