@@ -5,5 +5,7 @@
 namespace catenaria::cli {
 
 int commandStatics(int argc, char** argv);
+int commandValidate(int argc, char** argv);
+int commandRun(int argc, char** argv);
 
 }  // namespace catenaria::cli

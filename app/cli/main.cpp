@@ -18,9 +18,10 @@ const char* kUsage =
     "Subcommands:\n"
     "  statics  --case <name|file.json> [--span N] [--json]\n"
     "           dropper lengths, designed vs solved contact-wire heights, elasticity\n"
-    "  run      --case <name|file.json> [--out DIR] [--json]   (not built yet)\n"
+    "  run      --case <name|file.json> [--out DIR] [--json]\n"
+    "           runs a case; writes summary.json and CSV time series into DIR\n"
     "  validate en50318-2002 [--speed 250|300] [--integrator implicit|explicit] [--json]\n"
-    "           (not built yet)\n"
+    "           the EN 50318:2002 reference case against the accepted ranges\n"
     "  bench    [--json]                                          (not built yet)\n"
     "  linkage  <file.json | --example> [--height h] [--json]    (not built yet)\n"
     "  catalogue init|list|report|export|import --db FILE        (not built yet)\n"
@@ -55,8 +56,11 @@ int main(int argc, char** argv) {
     try {
         if (cmd == "statics")
             return commandStatics(argc, argv);
-        if (cmd == "run" || cmd == "validate" || cmd == "bench" || cmd == "linkage" ||
-            cmd == "catalogue") {
+        if (cmd == "validate")
+            return commandValidate(argc, argv);
+        if (cmd == "run")
+            return commandRun(argc, argv);
+        if (cmd == "bench" || cmd == "linkage" || cmd == "catalogue") {
             std::fprintf(stderr, "catenaria-cli: %s is not built yet in this version.\n",
                          cmd.c_str());
             return kExitRunFailed;

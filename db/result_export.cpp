@@ -1,0 +1,144 @@
+#include "db/result_export.hpp"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QTextStream>
+
+#include "catenaria/version.hpp"
+#include "post/statistics.hpp"
+
+namespace catenaria::db {
+
+QJsonArray metricsJson(const post::ContactStatistics& s, double upliftMm) {
+    auto m = [](const char* n, double v) { return QJsonObject{{"name", n}, {"value", v}}; };
+    return QJsonArray{m("mean_N", s.mean),        m("sigma_N", s.sigma),
+                      m("stat_max_N", s.statMax), m("stat_min_N", s.statMin),
+                      m("max_N", s.max),          m("min_N", s.min),
+                      m("uplift_mm", upliftMm),   m("loss_percent", s.lossPercent)};
+}
+
+QJsonObject summaryJson(const SimulationCase& c, const dynamics::SimulationResult& r) {
+    const double upliftMm = r.maxUpliftAtEvaluatedSupports * 1e3;
+    QJsonArray pantos;
+    for (std::size_t p = 0; p < r.pantographs.size(); ++p) {
+        const auto& ps = r.pantographs[p];
+        QJsonArray contacts;
+        for (std::size_t j = 0; j < ps.contacts.size(); ++j)
+            contacts.append(QJsonObject{
+                {"element", static_cast<int>(j + 1)},
+                {"wire",
+                 QString::fromStdString(c.catenaries[std::min<std::size_t>(ps.contacts[j].catenary,
+                                                                           c.catenaries.size() - 1)]
+                                            .name)},
+                {"catenary", ps.contacts[j].catenary + 1},
+                {"metrics", metricsJson(ps.contacts[j].stats, upliftMm)}});
+        pantos.append(QJsonObject{{"index", static_cast<int>(p + 1)},
+                                  {"type", QString::fromStdString(c.train[p].type.name)},
+                                  {"offset_m", c.train[p].offset},
+                                  {"metrics", metricsJson(ps.totalStats, upliftMm)},
+                                  {"samples_in_window", ps.totalStats.samples},
+                                  {"contacts", contacts}});
+    }
+    const double kmh = msToKmh(c.operation.speed);
+    const auto& s = c.solver;
+    return QJsonObject{
+        {"case", QString::fromStdString(c.name)},
+        {"description", QString::fromStdString(c.description)},
+        {"software", QString("Catenaria ") + kVersionString},
+        {"status", r.status == dynamics::SimulationResult::Status::Done ? "done" : "cancelled"},
+        {"speed_kmh", kmh},
+        {"en50367_target_mean_N", post::en50367TargetMean(kmh)},
+        {"solver",
+         QJsonObject{
+             {"integrator", s.integrator == Integrator::Explicit ? "explicit" : "implicit"},
+             {"detail", QString::fromStdString(r.integratorDescription)},
+             {"max_element_length_m", s.maxElementLength},
+             {"time_step_s", r.timeStep},
+             {"stable_time_step_s", r.stableTimeStep},
+             {"contact_method", s.contact == ContactMethod::Lagrange ? "lagrange" : "penalty"},
+             {"contact_stiffness_N_per_m", s.contactStiffness}}},
+        {"evaluation", QJsonObject{{"window_start_m", c.evaluation.windowStart},
+                                   {"window_end_m", c.evaluation.windowEnd},
+                                   {"filter_cutoff_hz", c.evaluation.filterCutoff}}},
+        {"dofs", r.dofs},
+        {"steps", static_cast<double>(r.steps)},
+        {"simulated_s", r.simulatedTime},
+        {"wall_s", r.wallSeconds},
+        {"statics_s", r.staticsSeconds},
+        {"max_slack_droppers", r.maxSlackDroppers},
+        {"pantographs", pantos}};
+}
+
+bool writeRunOutputs(const SimulationCase& c, const dynamics::SimulationResult& r,
+                     const QString& dir, QString* error) {
+    if (!QDir().mkpath(dir)) {
+        if (error)
+            *error = QStringLiteral("%1: the output folder cannot be created.").arg(dir);
+        return false;
+    }
+    auto open = [&](QFile& f) {
+        if (f.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
+            return true;
+        if (error)
+            *error =
+                QStringLiteral("%1: cannot be written (%2).").arg(f.fileName(), f.errorString());
+        return false;
+    };
+    QFile summary(QDir(dir).filePath("summary.json"));
+    if (!open(summary))
+        return false;
+    summary.write(QJsonDocument(summaryJson(c, r)).toJson(QJsonDocument::Indented));
+
+    QFile force(QDir(dir).filePath("contact_force.csv"));
+    if (!open(force))
+        return false;
+    QTextStream fs(&force);
+    fs.setRealNumberPrecision(8);
+    fs << "time_s";
+    for (std::size_t p = 0; p < r.pantographs.size(); ++p) {
+        fs << ",p" << p + 1 << "_x_m,p" << p + 1 << "_force_N,p" << p + 1 << "_force_filtered_N";
+        for (std::size_t j = 0; j < r.pantographs[p].contacts.size(); ++j)
+            fs << ",p" << p + 1 << "_c" << j + 1 << "_force_N";
+    }
+    fs << "\n";
+    for (std::size_t i = 0; i < r.time.size(); ++i) {
+        fs << r.time[i];
+        for (const auto& ps : r.pantographs) {
+            fs << ',' << ps.position[i] << ',' << ps.totalForce[i] << ',' << ps.totalFiltered[i];
+            for (const auto& cs : ps.contacts)
+                fs << ',' << cs.force[i];
+        }
+        fs << '\n';
+    }
+
+    QFile motion(QDir(dir).filePath("motion.csv"));
+    if (!open(motion))
+        return false;
+    QTextStream ms(&motion);
+    ms.setRealNumberPrecision(8);
+    ms << "time_s";
+    for (std::size_t p = 0; p < r.pantographs.size(); ++p) {
+        for (std::size_t m = 0; m < r.pantographs[p].massHeight.size(); ++m)
+            ms << ",p" << p + 1 << "_mass" << m + 1 << "_m";
+        ms << ",p" << p + 1 << "_contact_height_m";
+    }
+    for (std::size_t s = 0; s < r.supportX.size(); ++s)
+        ms << ",uplift_c" << r.supportCatenary[s] + 1 << "_x" << r.supportX[s] << "_m";
+    ms << "\n";
+    for (std::size_t k = 0; k < r.outputIndex.size(); ++k) {
+        ms << r.time[r.outputIndex[k]];
+        for (const auto& ps : r.pantographs) {
+            for (const auto& mh : ps.massHeight)
+                ms << ',' << mh[k];
+            ms << ',' << ps.contactHeight[k];
+        }
+        for (const auto& u : r.supportUplift)
+            ms << ',' << u[k];
+        ms << '\n';
+    }
+    return true;
+}
+
+}  // namespace catenaria::db
