@@ -49,3 +49,10 @@ add_test(NAME core_is_qt_free_detects_qt
          COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/core/fixture_with_qt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/core/check_core_is_qt_free.cmake)
 set_tests_properties(core_is_qt_free_detects_qt PROPERTIES LABELS core WILL_FAIL TRUE)
+
+# The EN 50318 validation runs (a few seconds each in Release): labelled slow, skipped by the
+# sanitizer build.
+file(GLOB VALIDATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
+add_executable(validation_tests ${VALIDATION_TESTS})
+target_link_libraries(validation_tests PRIVATE catenaria_core Catch2::Catch2WithMain)
+catch_discover_tests(validation_tests PROPERTIES LABELS "core;slow")

@@ -15,7 +15,8 @@ namespace {
 
 class CentralDifference final : public TimeIntegrator {
   public:
-    void init(const System& sys, double dt, State& s, const ContactProvider& contacts) override {
+    void init(const SecondOrderSystem& sys, double dt, State& s,
+              const ContactProvider& contacts) override {
         if (sys.lumpedMass().size() != sys.size())
             throw RunError("central differences need the lumped mass matrix.");
         m_sys = &sys;
@@ -38,7 +39,7 @@ class CentralDifference final : public TimeIntegrator {
     }
 
     void step(State& s, const ContactProvider& contacts, std::vector<double>& forces) override {
-        const System& sys = *m_sys;
+        const SecondOrderSystem& sys = *m_sys;
         // a_n from the forces at u_n.
         m_r = sys.load() - m_fnl;
         m_r.noalias() -= sys.stiffness() * s.u;
@@ -98,7 +99,7 @@ class CentralDifference final : public TimeIntegrator {
         }
     }
 
-    const System* m_sys = nullptr;
+    const SecondOrderSystem* m_sys = nullptr;
     double m_dt = 0.0, m_limit = 0.0;
     Vector m_invM, m_fnl, m_r;
     ActiveSetSolver m_solver;

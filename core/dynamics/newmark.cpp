@@ -21,7 +21,8 @@ class Newmark final : public TimeIntegrator {
   public:
     explicit Newmark(double alpha) : m_alpha(alpha) {}
 
-    void init(const System& sys, double dt, State& s, const ContactProvider& contacts) override {
+    void init(const SecondOrderSystem& sys, double dt, State& s,
+              const ContactProvider& contacts) override {
         m_sys = &sys;
         m_dt = dt;
         m_beta = 0.25 * (1.0 - m_alpha) * (1.0 - m_alpha);
@@ -46,7 +47,7 @@ class Newmark final : public TimeIntegrator {
     }
 
     void step(State& s, const ContactProvider& contacts, std::vector<double>& forces) override {
-        const System& sys = *m_sys;
+        const SecondOrderSystem& sys = *m_sys;
         const double w = 1.0 + m_alpha;
         m_p = c0 * s.u + c1 * s.v + c2 * s.a;
         m_q = w * (c3 * s.u + c4 * s.v + c5 * s.a);
@@ -120,7 +121,7 @@ class Newmark final : public TimeIntegrator {
                 "definite.");
     }
 
-    const System* m_sys = nullptr;
+    const SecondOrderSystem* m_sys = nullptr;
     double m_alpha, m_beta = 0.25, m_gamma = 0.5, m_dt = 0.0;
     double c0 = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0, c5 = 0;
     linalg::SparseFactor m_factor;
@@ -138,7 +139,7 @@ std::unique_ptr<TimeIntegrator> makeNewmark(double hhtAlpha) {
     return std::make_unique<Newmark>(hhtAlpha);
 }
 
-Vector staticEquilibrium(const System& sys, const ContactProvider& contacts,
+Vector staticEquilibrium(const SecondOrderSystem& sys, const ContactProvider& contacts,
                          std::vector<double>* contactForces) {
     linalg::SparseFactor f;
     if (!f.factorize(sys.stiffness()))

@@ -6,33 +6,54 @@
 #include <cmath>
 #include <random>
 
+#include "dynamics/system.hpp"
 #include "dynamics/time_integrator.hpp"
 
 namespace catenaria::dynamics {
 
-double stableTimeStep(const System& sys) {
-    const int n = sys.size();
-    const Vector dInvSqrt = sys.lumpedMass().cwiseSqrt().cwiseInverse();
+Vector System::contactStiffnessBound() const {
     // Penalty contact: k at the head and at the wire (worst place: a node).
     double kc = 0.0;
-    const auto& c = sys.simulationCase();
-    for (std::size_t p = 0; p < c.train.size(); ++p)
-        for (std::size_t j = 0; j < c.train[p].type.contactElements.size(); ++j) {
-            const ScalarLaw l = sys.contactLaw(static_cast<int>(p), static_cast<int>(j));
+    for (std::size_t p = 0; p < m_case->train.size(); ++p)
+        for (std::size_t j = 0; j < m_case->train[p].type.contactElements.size(); ++j) {
+            const ScalarLaw l = contactLaw(static_cast<int>(p), static_cast<int>(j));
             if (l.kind == LawKind::Penalty)
                 kc = std::max(kc, l.stiffness);
         }
-    Vector kDiag = Vector::Zero(n);
-    for (const auto& pd : sys.pantographs())
+    Vector kDiag = Vector::Zero(m_size);
+    for (const auto& pd : m_pantos)
         kDiag[pd.first] += kc;
-    for (int cat = 0; cat < static_cast<int>(sys.statics().catenaries.size()); ++cat) {
-        const auto& mesh = *sys.statics().catenaries[cat].mesh;
+    for (int cat = 0; cat < static_cast<int>(m_statics->catenaries.size()); ++cat) {
+        const auto& mesh = *m_statics->catenaries[cat].mesh;
         for (int node = 0; node < mesh.nodeCount(); ++node) {
             const int d = mesh.dof(node, fem::Wire::Contact, false);
             if (d >= 0)
-                kDiag[sys.catenaryOffset(cat) + d] += kc;
+                kDiag[m_catOffset[cat] + d] += kc;
         }
     }
+    return kDiag;
+}
+
+double System::rayleighAlpha() const {
+    double a = 0.0;
+    for (const auto& cat : m_case->catenaries)
+        a = std::max(a, cat.rayleighAlpha);
+    return a;
+}
+
+double System::rayleighBeta() const {
+    double b = 0.0;
+    for (const auto& cat : m_case->catenaries)
+        b = std::max(b, cat.rayleighBeta);
+    return b;
+}
+
+double stableTimeStep(const SecondOrderSystem& sys) {
+    const int n = sys.size();
+    const Vector dInvSqrt = sys.lumpedMass().cwiseSqrt().cwiseInverse();
+    Vector kDiag = sys.contactStiffnessBound();
+    if (kDiag.size() != n)
+        kDiag = Vector::Zero(n);
     auto apply = [&](const Vector& v) {
         const Vector s = v.cwiseProduct(dInvSqrt);
         Vector r = sys.stiffness() * s + kDiag.cwiseProduct(s);
@@ -73,11 +94,7 @@ double stableTimeStep(const System& sys) {
     const double theta = es.eigenvalues()[k - 1];
     const double resid = std::abs(beta[k - 1] * es.eigenvectors()(k - 1, k - 1));
     const double omega = std::sqrt(theta + resid);
-    double betaR = 0.0, alphaR = 0.0;
-    for (const auto& cat : c.catenaries) {
-        betaR = std::max(betaR, cat.rayleighBeta);
-        alphaR = std::max(alphaR, cat.rayleighAlpha);
-    }
+    const double betaR = sys.rayleighBeta(), alphaR = sys.rayleighAlpha();
     const double xi = 0.5 * (betaR * omega + alphaR / omega);
     return 2.0 / omega * (std::sqrt(1.0 + xi * xi) - xi);
 }

@@ -8,33 +8,34 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
-#include "dynamics/active_set.hpp"
+#include "dynamics/second_order_system.hpp"
 #include "model/simulation_case.hpp"
 #include "statics/line_statics.hpp"
 
 namespace catenaria::dynamics {
-
-using SparseMatrix = Eigen::SparseMatrix<double>;
 
 struct PantographDofs {
     int first = 0;  // global index of the head
     int count = 0;
 };
 
-class System {
+class System final : public SecondOrderSystem {
   public:
     // Builds the system. mass: which catenary mass matrix M holds (the explicit integrator
     // always lumps). Keeps a reference to `statics` and `c`: both must outlive the System.
     System(const SimulationCase& c, const statics::LineStatics& statics, MassMatrix mass);
 
-    int size() const { return m_size; }
-    const SparseMatrix& stiffness() const { return m_k; }
-    const SparseMatrix& mass() const { return m_m; }
-    const SparseMatrix& damping() const { return m_c; }
+    int size() const override { return m_size; }
+    const SparseMatrix& stiffness() const override { return m_k; }
+    const SparseMatrix& mass() const override { return m_m; }
+    const SparseMatrix& damping() const override { return m_c; }
     // Diagonal of M when it is lumped (empty otherwise).
-    const Vector& lumpedMass() const { return m_lumped; }
-    const Vector& load() const { return m_f; }
-    const std::vector<NonlinearElement>& droppers() const { return m_droppers; }
+    const Vector& lumpedMass() const override { return m_lumped; }
+    const Vector& load() const override { return m_f; }
+    const std::vector<NonlinearElement>& droppers() const override { return m_droppers; }
+    Vector contactStiffnessBound() const override;
+    double rayleighAlpha() const override;
+    double rayleighBeta() const override;
     const std::vector<PantographDofs>& pantographs() const { return m_pantos; }
     int catenaryOffset(int cat) const { return m_catOffset[cat]; }
     const SimulationCase& simulationCase() const { return *m_case; }

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/system.hpp"
+#include "dynamics/second_order_system.hpp"
 
 namespace catenaria::dynamics {
 
@@ -27,7 +27,7 @@ using ContactProvider = std::function<void(double t, std::vector<NonlinearElemen
 class TimeIntegrator {
   public:
     virtual ~TimeIntegrator() = default;
-    virtual void init(const System& system, double dt, State& s,
+    virtual void init(const SecondOrderSystem& system, double dt, State& s,
                       const ContactProvider& contacts) = 0;
     virtual void step(State& s, const ContactProvider& contacts,
                       std::vector<double>& contactForces) = 0;
@@ -43,11 +43,11 @@ std::unique_ptr<TimeIntegrator> makeCentralDifference();
 
 // Stable time step of central differences for the system with its lumped mass, including the
 // contact penalty and the stiffness-proportional damping: dt ≤ (2/ω)(√(1+ξ²) − ξ), s.
-double stableTimeStep(const System& system);
+double stableTimeStep(const SecondOrderSystem& system);
 
 // Static equilibrium of the system under its loads with the contact slots at time 0 (the
 // pantographs pressed at their start positions, droppers tension-only): u.
-Vector staticEquilibrium(const System& system, const ContactProvider& contacts,
+Vector staticEquilibrium(const SecondOrderSystem& system, const ContactProvider& contacts,
                          std::vector<double>* contactForces = nullptr);
 
 }  // namespace catenaria::dynamics
