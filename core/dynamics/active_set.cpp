@@ -1,5 +1,7 @@
 #include "dynamics/active_set.hpp"
 
+#include <cmath>
+
 #include "model/validation.hpp"
 
 namespace catenaria::dynamics {
@@ -8,26 +10,67 @@ void ActiveSetSolver::reset(Solve solve, int size, double scale) {
     m_solve = std::move(solve);
     m_size = size;
     m_scale = scale;
-    m_cache.clear();
+    m_columns.clear();
+    m_elements.clear();
 }
 
-const Vector& ActiveSetSolver::z(const NonlinearElement& e, int i) {
-    if (e.cacheKey >= 0) {
-        auto it = m_cache.find(e.cacheKey);
-        if (it != m_cache.end())
-            return it->second;
-        if (m_cache.size() > 512)
-            m_cache.clear();  // bounded memory on long lines
+const Window& ActiveSetSolver::column(int dof) {
+    auto it = m_columns.find(dof);
+    if (it != m_columns.end())
+        return it->second;
+    if (m_columns.size() > 4096) {  // bounded memory on long lines
+        m_columns.clear();
+        m_elements.clear();
     }
-    Vector v = Vector::Zero(m_size);
-    e.b.addTo(v, 1.0);
-    m_solve(v);
+    m_work.setZero(m_size);
+    m_work[dof] = 1.0;
+    m_solve(m_work);
     ++m_solves;
-    if (e.cacheKey >= 0)
-        return m_cache.emplace(e.cacheKey, std::move(v)).first->second;
+    const double cut = 1e-18 * m_work.cwiseAbs().maxCoeff();
+    int lo = dof, hi = dof;
+    for (int i = 0; i < m_size; ++i)
+        if (std::abs(m_work[i]) > cut) {
+            lo = std::min(lo, i);
+            break;
+        }
+    for (int i = m_size - 1; i >= 0; --i)
+        if (std::abs(m_work[i]) > cut) {
+            hi = std::max(hi, i);
+            break;
+        }
+    Window w;
+    w.start = lo;
+    w.values = m_work.segment(lo, hi - lo + 1);
+    return m_columns.emplace(dof, std::move(w)).first->second;
+}
+
+void ActiveSetSolver::combine(const SparseVector& b, Window& out) {
+    int lo = m_size, hi = -1;
+    for (int d : b.index) {
+        const Window& c = column(d);
+        lo = std::min(lo, c.start);
+        hi = std::max(hi, c.start + static_cast<int>(c.values.size()) - 1);
+    }
+    out.start = hi < 0 ? 0 : lo;
+    out.values.setZero(hi < 0 ? 0 : hi - lo + 1);
+    for (std::size_t k = 0; k < b.index.size(); ++k) {
+        const Window& c = column(b.index[k]);
+        out.values.segment(c.start - lo, c.values.size()).noalias() += b.value[k] * c.values;
+    }
+}
+
+const Window& ActiveSetSolver::z(const NonlinearElement& e, int i) {
+    if (e.cacheKey >= 0) {
+        auto it = m_elements.find(e.cacheKey);
+        if (it != m_elements.end())
+            return it->second;
+        Window w;
+        combine(e.b, w);
+        return m_elements.emplace(e.cacheKey, std::move(w)).first->second;
+    }
     if (static_cast<int>(m_scratch.size()) <= i)
         m_scratch.resize(i + 1);
-    m_scratch[i] = std::move(v);
+    combine(e.b, m_scratch[i]);
     return m_scratch[i];
 }
 
@@ -47,7 +90,7 @@ void ActiveSetSolver::solve(const std::vector<NonlinearElement>& el, Vector& u,
             active[i] = 1;
     }
     std::vector<int> set;
-    std::vector<const Vector*> zs;
+    std::vector<const Window*> zs;
     Eigen::MatrixXd h;
     Eigen::VectorXd rhs;
     m_iterations = 0;
@@ -67,7 +110,7 @@ void ActiveSetSolver::solve(const std::vector<NonlinearElement>& el, Vector& u,
             const int i = set[a];
             const ScalarLaw& l = el[i].law;
             for (int b = 0; b < m; ++b) {
-                const double g = m_scale * el[i].b.dot(*zs[b]);
+                const double g = m_scale * zs[b]->dot(el[i].b);
                 switch (l.kind) {
                     case LawKind::Dropper:
                         h(a, b) = -l.stiffness * g;
@@ -103,7 +146,7 @@ void ActiveSetSolver::solve(const std::vector<NonlinearElement>& el, Vector& u,
         for (int i = 0; i < n; ++i) {
             double si = sLin[i];
             for (int b = 0; b < m; ++b)
-                si -= m_scale * xa[b] * el[i].b.dot(*zs[b]);
+                si -= m_scale * xa[b] * zs[b]->dot(el[i].b);
             s[i] = si;
             const ScalarLaw& l = el[i].law;
             bool want;
@@ -119,7 +162,7 @@ void ActiveSetSolver::solve(const std::vector<NonlinearElement>& el, Vector& u,
         }
         if (!changed) {
             for (int b = 0; b < m; ++b)
-                u.noalias() -= (m_scale * xa[b]) * *zs[b];
+                zs[b]->addTo(u, -m_scale * xa[b]);
             return;
         }
     }

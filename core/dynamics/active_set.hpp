@@ -7,7 +7,11 @@
 // piecewise linear; guessing which piece holds (the active set) turns it into a small dense
 // linear system over the active elements; the guess is corrected until it is consistent
 // (a semismooth Newton iteration; for these P-matrix problems it ends in a few rounds).
-// zᵢ of fixed elements (droppers) is cached; contact vectors change every step.
+// zᵢ = Σₖ bᵢₖ A⁻¹eₖ is built from influence columns A⁻¹eₖ of single DOFs, each computed once
+// by a full solve and kept as the window of indices where it is not negligible (for the
+// effective matrix of a time step they decay within a few elements; the cut is at 1e-18 of
+// the column's largest entry, far below round-off). So a contact that moves along the wire
+// costs a new solve only when it reaches new DOFs, and the corrections touch only windows.
 #pragma once
 
 #include <Eigen/Dense>
@@ -37,6 +41,23 @@ struct SparseVector {
     }
 };
 
+// A dense slice [start, start + values.size()) of a vector over the global DOFs.
+struct Window {
+    int start = 0;
+    Vector values;
+    double dot(const SparseVector& b) const {
+        double s = 0.0;
+        const int end = start + static_cast<int>(values.size());
+        for (std::size_t k = 0; k < b.index.size(); ++k)
+            if (b.index[k] >= start && b.index[k] < end)
+                s += b.value[k] * values[b.index[k] - start];
+        return s;
+    }
+    void addTo(Vector& u, double a) const {
+        u.segment(start, values.size()).noalias() += a * values;
+    }
+};
+
 struct NonlinearElement {
     SparseVector b;
     ScalarLaw law;
@@ -60,12 +81,16 @@ class ActiveSetSolver {
     long solvesDone() const { return m_solves; }
 
   private:
-    const Vector& z(const NonlinearElement& e, int i);
+    const Window& column(int dof);
+    void combine(const SparseVector& b, Window& out);
+    const Window& z(const NonlinearElement& e, int i);
     Solve m_solve;
     int m_size = 0;
     double m_scale = 1.0;
-    std::unordered_map<int, Vector> m_cache;
-    std::vector<Vector> m_scratch;
+    std::unordered_map<int, Window> m_columns;   // A⁻¹eₖ by DOF
+    std::unordered_map<int, Window> m_elements;  // zᵢ of fixed elements by cache key
+    std::vector<Window> m_scratch;
+    Vector m_work;
     int m_iterations = 0;
     long m_solves = 0;
 };

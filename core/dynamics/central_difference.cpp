@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "dynamics/time_integrator.hpp"
+#include "linalg/band_matrix.hpp"
 #include "model/validation.hpp"
 
 namespace catenaria::dynamics {
@@ -31,6 +32,12 @@ class CentralDifference final : public TimeIntegrator {
             throw InputError(o.str());
         }
         m_invM = sys.lumpedMass().cwiseInverse();
+        // Rayleigh blocks with a lumped M: K u + C v = K (u + β∘v) + α∘(M v) + C_extra v, one
+        // band product per step.
+        m_fast = sys.rayleighStructure(m_ra, m_rb, m_cExtra);
+        m_kBand = linalg::BandMatrix(sys.stiffness());
+        if (!m_fast)
+            m_cBand = linalg::BandMatrix(sys.damping());
         m_solver.reset([this](Vector& v) { v.array() *= m_invM.array(); }, sys.size(), dt * dt);
         m_nDroppers = static_cast<int>(sys.droppers().size());
         forcesAt(s, contacts, m_forces);
@@ -41,10 +48,16 @@ class CentralDifference final : public TimeIntegrator {
     void step(State& s, const ContactProvider& contacts, std::vector<double>& forces) override {
         const SecondOrderSystem& sys = *m_sys;
         // a_n from the forces at u_n.
-        m_r = sys.load() - m_fnl;
-        m_r.noalias() -= sys.stiffness() * s.u;
-        m_r.noalias() -= sys.damping() * s.v;
-        s.a = m_r.cwiseProduct(m_invM);
+        if (m_fast) {
+            m_w = s.u + m_rb.cwiseProduct(s.v);
+            m_kBand.multiply(m_w, m_r);
+            m_r.noalias() += m_cExtra * s.v;
+            s.a = (sys.load() - m_fnl - m_r).cwiseProduct(m_invM) - m_ra.cwiseProduct(s.v);
+        } else {
+            m_kBand.multiply(s.u, m_r);
+            m_cBand.multiplyAdd(s.v, m_r);
+            s.a = (sys.load() - m_fnl - m_r).cwiseProduct(m_invM);
+        }
         s.v += m_dt * s.a;
         s.u += m_dt * s.v;
         s.t += m_dt;
@@ -101,7 +114,10 @@ class CentralDifference final : public TimeIntegrator {
 
     const SecondOrderSystem* m_sys = nullptr;
     double m_dt = 0.0, m_limit = 0.0;
-    Vector m_invM, m_fnl, m_r;
+    Vector m_invM, m_fnl, m_r, m_w, m_ra, m_rb;
+    bool m_fast = false;
+    SparseMatrix m_cExtra;
+    linalg::BandMatrix m_kBand, m_cBand;
     ActiveSetSolver m_solver;
     std::vector<NonlinearElement> m_contacts, m_lagrange;
     std::vector<int> m_lagrangeSlot;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "dynamics/time_integrator.hpp"
+#include "linalg/band_matrix.hpp"
 #include "linalg/sparse_factor.hpp"
 #include "model/validation.hpp"
 
@@ -37,6 +38,15 @@ class Newmark final : public TimeIntegrator {
         SparseMatrix keff = c0 * sys.mass() + w * (c3 * sys.damping() + sys.stiffness());
         keff.makeCompressed();
         chooseFactor(keff);
+        // One-product right-hand side for Rayleigh blocks (α_HHT = 0): on a block
+        // K_eff = a·M + b·K with a = c0 + c3·α, b = 1 + c3·β, so β·K q = (β/b)(K_eff q − a M q) and
+        //   u_lin = K_eff⁻¹ (f + M p̃ + C_extra q) + (β/b)∘q,  p̃ = p + (α − (β/b)·a)∘q.
+        m_fast = m_alpha == 0.0 && sys.rayleighStructure(m_ra, m_rb, m_cExtra);
+        m_massBand = linalg::BandMatrix(sys.mass());
+        if (m_fast) {
+            m_gb = m_rb.array() / (1.0 + c3 * m_rb.array());
+            m_pq = m_ra.array() - m_gb.array() * (c0 + c3 * m_ra.array());
+        }
         m_solver.reset([this](Vector& v) { m_factor.solveInPlace(v); }, sys.size(), w);
         m_elements = sys.droppers();
         m_nDroppers = static_cast<int>(m_elements.size());
@@ -47,6 +57,23 @@ class Newmark final : public TimeIntegrator {
     }
 
     void step(State& s, const ContactProvider& contacts, std::vector<double>& forces) override {
+        const SecondOrderSystem& sys = *m_sys;
+        if (m_fast) {
+            m_q = c3 * s.u + c4 * s.v + c5 * s.a;
+            m_p = c0 * s.u + c1 * s.v + c2 * s.a;
+            m_p.array() += m_pq.array() * m_q.array();
+            m_rhs = sys.load();
+            m_massBand.multiplyAdd(m_p, m_rhs);
+            m_rhs.noalias() += m_cExtra * m_q;
+            m_factor.solveInPlace(m_rhs);
+            m_rhs.array() += m_gb.array() * m_q.array();
+        } else {
+            linearPredictor(s);
+        }
+        finishStep(s, contacts, forces);
+    }
+
+    void linearPredictor(const State& s) {
         const SecondOrderSystem& sys = *m_sys;
         const double w = 1.0 + m_alpha;
         m_p = c0 * s.u + c1 * s.v + c2 * s.a;
@@ -59,7 +86,9 @@ class Newmark final : public TimeIntegrator {
         }
         m_rhs.noalias() += sys.damping() * m_q;
         m_factor.solveInPlace(m_rhs);  // u_lin
+    }
 
+    void finishStep(State& s, const ContactProvider& contacts, std::vector<double>& forces) {
         contacts(s.t + m_dt, m_contacts);
         std::copy(m_contacts.begin(), m_contacts.end(), m_elements.begin() + m_nDroppers);
         m_solver.solve(m_elements, m_rhs, m_active, m_x);
@@ -71,11 +100,10 @@ class Newmark final : public TimeIntegrator {
                 if (m_x[i] != 0.0)
                     m_elements[i].b.addTo(m_fnl, m_x[i]);
         }
-        const Vector du = m_rhs - s.u;
-        const Vector aNew = c0 * du - c1 * s.v - c2 * s.a;
-        s.v += m_dt * ((1.0 - m_gamma) * s.a + m_gamma * aNew);
-        s.a = aNew;
-        s.u = m_rhs;
+        m_aNew = c0 * (m_rhs - s.u) - c1 * s.v - c2 * s.a;
+        s.v += m_dt * ((1.0 - m_gamma) * s.a + m_gamma * m_aNew);
+        s.a.swap(m_aNew);
+        s.u.swap(m_rhs);
         s.t += m_dt;
         forces.assign(m_x.begin() + m_nDroppers, m_x.end());
     }
@@ -101,7 +129,8 @@ class Newmark final : public TimeIntegrator {
     void chooseFactor(const SparseMatrix& keff) {
         using Clock = std::chrono::steady_clock;
         double best = 1e300;
-        for (auto b : {linalg::FactorBackend::EigenNatural, linalg::FactorBackend::Cholmod}) {
+        for (auto b : {linalg::FactorBackend::Banded, linalg::FactorBackend::EigenNatural,
+                       linalg::FactorBackend::Cholmod}) {
             linalg::SparseFactor f(b);
             if (!f.factorize(keff))
                 continue;
@@ -130,7 +159,11 @@ class Newmark final : public TimeIntegrator {
     int m_nDroppers = 0;
     std::vector<char> m_active;
     std::vector<double> m_x;
-    Vector m_fnl, m_rhs, m_p, m_q;
+    Vector m_fnl, m_rhs, m_p, m_q, m_aNew;
+    bool m_fast = false;
+    Vector m_ra, m_rb, m_gb, m_pq;
+    SparseMatrix m_cExtra;
+    linalg::BandMatrix m_massBand;
 };
 
 }  // namespace

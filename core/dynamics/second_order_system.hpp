@@ -29,6 +29,13 @@ class SecondOrderSystem {
     virtual Vector contactStiffnessBound() const { return {}; }
     virtual double rayleighAlpha() const { return 0.0; }
     virtual double rayleighBeta() const { return 0.0; }
+    // When C = diag(α)·M + diag(β)·K + C_extra with α, β constant on blocks that M and K do not
+    // couple (and C_extra on DOFs where α = β = 0), the implicit integrator needs only one
+    // matrix-vector product per step. Fills the three and returns true; false otherwise.
+    virtual bool rayleighStructure(Vector& /*alpha*/, Vector& /*beta*/,
+                                   SparseMatrix& /*extra*/) const {
+        return false;
+    }
 };
 
 }  // namespace catenaria::dynamics

@@ -139,6 +139,25 @@ ScalarLaw System::contactLaw(int p, int j) const {
     return l;
 }
 
+bool System::rayleighStructure(Vector& alpha, Vector& beta, SparseMatrix& extra) const {
+    alpha = Vector::Zero(m_size);
+    beta = Vector::Zero(m_size);
+    for (std::size_t i = 0; i < m_statics->catenaries.size(); ++i) {
+        const int n = m_statics->catenaries[i].mesh->dofCount();
+        alpha.segment(m_catOffset[i], n).setConstant(m_case->catenaries[i].rayleighAlpha);
+        beta.segment(m_catOffset[i], n).setConstant(m_case->catenaries[i].rayleighBeta);
+    }
+    // The pantographs' dampers: C restricted to their DOFs.
+    std::vector<Eigen::Triplet<double>> t;
+    for (int c = 0; c < m_c.outerSize(); ++c)
+        for (SparseMatrix::InnerIterator it(m_c, c); it; ++it)
+            if (c >= m_pantos.front().first)
+                t.emplace_back(it.row(), c, it.value());
+    extra.resize(m_size, m_size);
+    extra.setFromTriplets(t.begin(), t.end());
+    return true;
+}
+
 bool System::contactElement(int p, int j, double x, NonlinearElement& out) const {
     const int cat = j < static_cast<int>(m_statics->catenaries.size()) ? j : -1;
     if (cat < 0)

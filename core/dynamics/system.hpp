@@ -36,6 +36,7 @@ class System final : public SecondOrderSystem {
     Vector contactStiffnessBound() const override;
     double rayleighAlpha() const override;
     double rayleighBeta() const override;
+    bool rayleighStructure(Vector& alpha, Vector& beta, SparseMatrix& extra) const override;
     const std::vector<PantographDofs>& pantographs() const { return m_pantos; }
     int catenaryOffset(int cat) const { return m_catOffset[cat]; }
     const SimulationCase& simulationCase() const { return *m_case; }

@@ -3,6 +3,8 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
 
+#include "linalg/banded_ldlt.hpp"
+
 namespace catenaria::linalg {
 
 const char* backendName(FactorBackend b) {
@@ -13,6 +15,8 @@ const char* backendName(FactorBackend b) {
             return "Eigen SimplicialLDLT (AMD ordering)";
         case FactorBackend::Cholmod:
             return "CHOLMOD (SuiteSparse)";
+        case FactorBackend::Banded:
+            return "banded LDLT";
     }
     return "?";
 }
@@ -21,6 +25,7 @@ struct SparseFactor::Impl {
     Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> natural;
     Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> amd;
     Eigen::CholmodDecomposition<SparseMatrix, Eigen::Lower> cholmod;
+    BandedLdlt banded;
     long nnz = 0;
 };
 
@@ -57,6 +62,11 @@ bool SparseFactor::factorize(const SparseMatrix& a) {
             m_impl->nnz = static_cast<long>(m_impl->cholmod.cholmod().lnz);
             return true;
         }
+        case FactorBackend::Banded:
+            if (!m_impl->banded.factorize(a))
+                return false;
+            m_impl->nnz = m_impl->banded.storedEntries();
+            return true;
     }
     return false;
 }
@@ -71,6 +81,9 @@ void SparseFactor::solveInPlace(Vector& b) const {
             break;
         case FactorBackend::Cholmod:
             b = m_impl->cholmod.solve(b);
+            break;
+        case FactorBackend::Banded:
+            m_impl->banded.solveInPlace(b);
             break;
     }
 }

@@ -1,7 +1,7 @@
 // Sparse symmetric positive-definite factorization behind one interface: Eigen's simplicial
-// LDLᵀ (natural or AMD ordering) or CHOLMOD (SuiteSparse). Catenary matrices are numbered
-// node by node, so the natural ordering is banded and keeps the factor small.
-// Not thread-safe: one factor per thread.
+// LDLᵀ (natural or AMD ordering), CHOLMOD (SuiteSparse) or a dense-band LDLᵀ (banded_ldlt.hpp).
+// Catenary matrices are numbered node by node, so the natural ordering is banded and keeps the
+// factor small. Not thread-safe: one factor per thread.
 #pragma once
 
 #include <Eigen/SparseCore>
@@ -13,7 +13,7 @@ namespace catenaria::linalg {
 using SparseMatrix = Eigen::SparseMatrix<double>;
 using Vector = Eigen::VectorXd;
 
-enum class FactorBackend { EigenNatural, EigenAmd, Cholmod };
+enum class FactorBackend { EigenNatural, EigenAmd, Cholmod, Banded };
 
 const char* backendName(FactorBackend b);
 
