@@ -14,7 +14,7 @@
 namespace catenaria::cli {
 
 int commandStatics(int argc, char** argv) {
-    const Args a = parseArgs(argc, argv, 2, {"--json"}, {"--case", "--span", "--db"});
+    const Args a = parseArgs(argc, argv, 2, {"--json"}, {"--case", "--span", "--force", "--db"});
     if (!a.has("--case"))
         throw UsageError("statics needs --case <name|file.json>");
     if (!a.positional.empty())
@@ -29,6 +29,12 @@ int commandStatics(int argc, char** argv) {
     if (span < 0 || span >= spans)
         throw InputError("--span: the catenary has spans 1 to " + std::to_string(spans) + ".");
     const auto el = statics::contactWireElasticity(*cs.mesh, cs.matrices, span);
+    const double force = a.has("--force") ? parseNumber(a.option("--force"), "--force") : 0.0;
+    if (a.has("--force") && !(force > 0.0))
+        throw InputError("--force: must be positive (N).");
+    statics::ElasticityCurve big;
+    if (force > 0.0)
+        big = statics::contactWireElasticity(*cs.mesh, cs.matrices, span, 0.25, force, &cs.design);
 
     double maxErr = 0.0;
     for (const auto& k : st.catenaries)
@@ -68,6 +74,14 @@ int commandStatics(int argc, char** argv) {
                                    {"min", el.min * 1e3},
                                    {"nonuniformity_percent", el.nonuniformity() * 100.0}}},
                       {"elasticity_curve", curve}};
+        if (force > 0.0)
+            o["elasticity_large_force"] =
+                QJsonObject{{"force_N", force},
+                            {"midspan", big.atMidspan * 1e3},
+                            {"support", big.atSupport * 1e3},
+                            {"max", big.max * 1e3},
+                            {"min", big.min * 1e3},
+                            {"nonuniformity_percent", big.nonuniformity() * 100.0}};
         std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Indented).constData());
         return kExitOk;
     }
@@ -96,6 +110,13 @@ int commandStatics(int argc, char** argv) {
         "non-uniformity %.1f %%\n",
         el.atSupport * 1e3, el.atMidspan * 1e3, el.max * 1e3, el.min * 1e3,
         el.nonuniformity() * 100.0);
+    if (force > 0.0)
+        std::printf(
+            "Under %.0f N (droppers tension-only, slackening near the force):\n"
+            "  at support %.3f mm/N, mid-span %.3f mm/N, max %.3f, min %.3f mm/N, "
+            "non-uniformity %.1f %%\n",
+            force, big.atSupport * 1e3, big.atMidspan * 1e3, big.max * 1e3, big.min * 1e3,
+            big.nonuniformity() * 100.0);
     return kExitOk;
 }
 

@@ -7,5 +7,6 @@ namespace catenaria::cli {
 int commandStatics(int argc, char** argv);
 int commandValidate(int argc, char** argv);
 int commandRun(int argc, char** argv);
+int commandBench(int argc, char** argv);
 
 }  // namespace catenaria::cli

@@ -16,13 +16,14 @@ const char* kUsage =
     "usage: catenaria-cli <subcommand> [options]\n"
     "\n"
     "Subcommands:\n"
-    "  statics  --case <name|file.json> [--span N] [--json]\n"
+    "  statics  --case <name|file.json> [--span N] [--force N] [--json]\n"
     "           dropper lengths, designed vs solved contact-wire heights, elasticity\n"
     "  run      --case <name|file.json> [--out DIR] [--json]\n"
     "           runs a case; writes summary.json and CSV time series into DIR\n"
     "  validate en50318-2002 [--speed 250|300] [--integrator implicit|explicit] [--json]\n"
     "           the EN 50318:2002 reference case against the accepted ranges\n"
-    "  bench    [--json]                                          (not built yet)\n"
+    "  bench    [--json]\n"
+    "           real-time factor of the EN 50318 reference run per integrator\n"
     "  linkage  <file.json | --example> [--height h] [--json]    (not built yet)\n"
     "  catalogue init|list|report|export|import --db FILE        (not built yet)\n"
     "\n"
@@ -60,7 +61,9 @@ int main(int argc, char** argv) {
             return commandValidate(argc, argv);
         if (cmd == "run")
             return commandRun(argc, argv);
-        if (cmd == "bench" || cmd == "linkage" || cmd == "catalogue") {
+        if (cmd == "bench")
+            return commandBench(argc, argv);
+        if (cmd == "linkage" || cmd == "catalogue") {
             std::fprintf(stderr, "catenaria-cli: %s is not built yet in this version.\n",
                          cmd.c_str());
             return kExitRunFailed;

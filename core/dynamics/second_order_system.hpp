@@ -6,7 +6,7 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
-#include "dynamics/active_set.hpp"
+#include "nonlinear/active_set.hpp"
 
 namespace catenaria::dynamics {
 

@@ -6,12 +6,15 @@
 #include "fem/beam_element.hpp"
 #include "linalg/sparse_factor.hpp"
 #include "model/validation.hpp"
+#include "nonlinear/active_set.hpp"
 
 namespace catenaria::statics {
 
 ElasticityCurve contactWireElasticity(const fem::CatenaryMesh& mesh,
-                                      const fem::CatenaryMatrices& matrices, int span,
-                                      double step) {
+                                      const fem::CatenaryMatrices& matrices, int span, double step,
+                                      double force, const fem::CatenaryDesign* design) {
+    if (force < 0.0 || (force > 0.0 && !design))
+        throw InputError("elasticity: the force must be positive and the design given.");
     const auto sx = mesh.catenary().supportPositions();
     if (span < 0 || span + 1 >= static_cast<int>(sx.size()))
         throw InputError("elasticity: span " + std::to_string(span + 1) + " does not exist.");
@@ -33,6 +36,27 @@ ElasticityCurve contactWireElasticity(const fem::CatenaryMesh& mesh,
                          [](double p, double q) { return std::abs(p - q) < 1e-9; }),
              xs.end());
 
+    // Tension-only droppers for the large-force option (nonlinear/active_set.hpp).
+    std::vector<dynamics::NonlinearElement> droppers;
+    if (force > 0.0)
+        for (std::size_t i = 0; i < mesh.droppers().size(); ++i) {
+            const auto& md = mesh.droppers()[i];
+            dynamics::NonlinearElement e;
+            const int mw = mesh.dof(md.node, fem::Wire::Messenger, false);
+            const int cw = mesh.dof(md.node, fem::Wire::Contact, false);
+            if (mw >= 0)
+                e.b.index.push_back(mw), e.b.value.push_back(1.0);
+            if (cw >= 0)
+                e.b.index.push_back(cw), e.b.value.push_back(-1.0);
+            e.law = {dynamics::LawKind::Dropper, design->droppers[i].stiffness,
+                     design->droppers[i].preload};
+            e.cacheKey = static_cast<int>(i);
+            droppers.push_back(e);
+        }
+    dynamics::ActiveSetSolver active([&factor](fem::Vector& v) { factor.solveInPlace(v); },
+                                     mesh.dofCount(), 1.0);
+    std::vector<char> set;
+    std::vector<double> xs2;
     ElasticityCurve out;
     const fem::Vector zero = fem::Vector::Zero(mesh.dofCount());
     for (double x : xs) {
@@ -46,7 +70,11 @@ ElasticityCurve contactWireElasticity(const fem::CatenaryMesh& mesh,
         for (int i = 0; i < 4; ++i)
             if (idx[i] >= 0)
                 f[idx[i]] += nv[i];
-        const fem::Vector u = factor.solve(f);
+        fem::Vector u = factor.solve(force > 0.0 ? fem::Vector(force * f) : f);
+        if (force > 0.0) {
+            active.solve(droppers, u, set, xs2);
+            u /= force;
+        }
         double w = 0.0;
         for (int i = 0; i < 4; ++i)
             if (idx[i] >= 0)

@@ -20,8 +20,12 @@ struct ElasticityCurve {
 };
 
 // Elasticity along span `span` (0-based), sampled every `step` metres (and at every dropper).
+// force == 0: the small-force (linear, all droppers taut) value. force > 0: the uplift under
+// that force (N) divided by it, droppers tension-only (they slacken near the force); needs the
+// design for the dropper preloads.
 ElasticityCurve contactWireElasticity(const fem::CatenaryMesh& mesh,
                                       const fem::CatenaryMatrices& matrices, int span,
-                                      double step = 0.25);
+                                      double step = 0.25, double force = 0.0,
+                                      const fem::CatenaryDesign* design = nullptr);
 
 }  // namespace catenaria::statics

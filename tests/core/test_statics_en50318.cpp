@@ -59,3 +59,23 @@ TEST_CASE("EN 50318 reference catenary statics match the code-to-code values", "
         CHECK(test::near(el.nonuniformity() * 100.0, 40.5, 2.0));
     }
 }
+
+TEST_CASE("elasticity under a large force: droppers slacken, the wire is softer",
+          "[core][statics]") {
+    const SimulationCase c = en50318Case(250.0);
+    const auto st = statics::solveLineStatics(c);
+    const auto& cs = st.catenaries.front();
+    const auto small = statics::contactWireElasticity(*cs.mesh, cs.matrices, 4);
+    // 1 N slackens nothing (preloads are 80–105 N): the same as the linear value.
+    const auto one =
+        statics::contactWireElasticity(*cs.mesh, cs.matrices, 4, 0.25, 1.0, &cs.design);
+    CHECK(test::near(one.atMidspan, small.atMidspan, 1e-15, 1e-10));
+    // 1000 N lifts the wire far above the droppers' stretch: softer everywhere it slackens.
+    const auto big =
+        statics::contactWireElasticity(*cs.mesh, cs.matrices, 4, 0.25, 1000.0, &cs.design);
+    INFO("1000 N: mid " << big.atMidspan * 1e3 << ", support " << big.atSupport * 1e3 << " mm/N");
+    CHECK(big.atMidspan > 1.05 * small.atMidspan);
+    CHECK(big.atSupport > 1.05 * small.atSupport);
+    for (std::size_t i = 0; i < big.x.size(); ++i)
+        CHECK(big.elasticity[i] >= small.elasticity[i] - 1e-12);
+}

@@ -19,7 +19,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "dynamics/contact_law.hpp"
+#include "nonlinear/contact_law.hpp"
 
 namespace catenaria::dynamics {
 

@@ -1,4 +1,4 @@
-#include "dynamics/active_set.hpp"
+#include "nonlinear/active_set.hpp"
 
 #include <cmath>
 
