@@ -1,9 +1,11 @@
 // catenaria-cli bench [--json]
 // Real-time factor (simulated time / wall time, one core) of the EN 50318 300 km/h reference
 // run per integrator at converged settings (docs/convergence.md), with DOFs and steps.
+#include <sys/resource.h>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+
 #include <cstdio>
 
 #include "cli/cli_args.hpp"
@@ -20,12 +22,94 @@ struct BenchRun {
     double element, step;  // step 0: 0.9 × the explicit stable limit
 };
 
+// Peak resident set size of this process so far, MiB.
+double peakRssMiB() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss / 1024.0;
+}
+
+// The paper's Table 2, s.
+constexpr double kPaperSeconds[5][4] = {{6.0, 6.0, 7.0, 7.0},
+                                        {6.391, 6.843, 7.328, 7.828},
+                                        {28.0, 29.0, 30.0, 32.0},
+                                        {69.421, 72.469, 76.218, 79.516},
+                                        {102.218, 107.023, 112.861, 120.375}};
+
+int benchIndica(bool json) {
+    QJsonArray runs;
+    if (!json)
+        std::printf(
+            "INDICA test battery (shared/reference/indica-battery.md): EN 50318:2002 wires "
+            "and pantographs,\nnp droppers per span evenly spaced, pantographs 20 m apart, "
+            "200 km/h, implicit 0.5 m / 0.5 ms,\nuntil the last pantograph leaves the last "
+            "span. The paper's hardware (about 2009) is unknown:\nthe ratio is an anchor, "
+            "not a like-for-like comparison.\n\n  test  pant.    DOFs   steps   wall s   "
+            "paper s   x faster\n");
+    for (int test = 1; test <= 5; ++test)
+        for (int p = 1; p <= 4; ++p) {
+            SimulationCase c = indicaCase(test, p);
+            c.solver.maxElementLength = 0.5;
+            c.solver.timeStep = 5e-4;
+            c.solver.snapshotRate = 0.0;
+            const auto r = dynamics::runSimulation(c);
+            const double paper = kPaperSeconds[test - 1][p - 1];
+            runs.append(QJsonObject{{"test", test},
+                                    {"pantographs", p},
+                                    {"wall_s", r.wallSeconds},
+                                    {"paper_s", paper},
+                                    {"ratio", paper / r.wallSeconds},
+                                    {"dofs", r.dofs},
+                                    {"steps", static_cast<double>(r.steps)}});
+            if (!json)
+                std::printf("  %4d %6d %7d %7ld %8.3f %9.3f %10.0f\n", test, p, r.dofs, r.steps,
+                            r.wallSeconds, paper, paper / r.wallSeconds);
+        }
+    // Cost against line length and pantographs: 10 and 100 spans of the EN 50318 catenary.
+    QJsonArray scaling;
+    if (!json)
+        std::printf(
+            "\nScaling, EN 50318 catenary at 250 km/h, pantographs 20 m apart, 0.5 m / "
+            "0.5 ms:\n  spans  pant.    DOFs    steps   wall s  peak RSS MiB\n");
+    for (int spans : {10, 100})
+        for (int p : {1, 4}) {
+            SimulationCase c = en50318Case(250.0);
+            const Span span = c.catenaries[0].spans[1];
+            c.catenaries[0].spans.assign(spans, span);
+            c.train.resize(1);
+            for (int i = 1; i < p; ++i)
+                c.train.push_back(TrainPantograph{c.train[0].type, 20.0 * i});
+            c.operation = {kmhToMs(250.0), 10.0 + 20.0 * (p - 1), 60.0 * spans - 10.0};
+            c.evaluation = {60.0, 60.0 * spans - 60.0, 20.0, {}};
+            c.solver.maxElementLength = 0.5;
+            c.solver.snapshotRate = 0.0;
+            const auto r = dynamics::runSimulation(c);
+            const double rss = peakRssMiB();
+            scaling.append(QJsonObject{{"spans", spans},
+                                       {"pantographs", p},
+                                       {"dofs", r.dofs},
+                                       {"steps", static_cast<double>(r.steps)},
+                                       {"wall_s", r.wallSeconds},
+                                       {"peak_rss_mib", rss}});
+            if (!json)
+                std::printf("  %5d %6d %7d %8ld %8.2f %13.0f\n", spans, p, r.dofs, r.steps,
+                            r.wallSeconds, rss);
+        }
+    if (json)
+        std::printf("%s\n", QJsonDocument(QJsonObject{{"runs", runs}, {"scaling", scaling}})
+                                .toJson(QJsonDocument::Indented)
+                                .constData());
+    return kExitOk;
+}
+
 }  // namespace
 
 int commandBench(int argc, char** argv) {
-    const Args a = parseArgs(argc, argv, 2, {"--json"}, {"--db"});
+    const Args a = parseArgs(argc, argv, 2, {"--json", "--indica"}, {"--db"});
     if (!a.positional.empty())
         throw UsageError("unexpected argument " + a.positional.front());
+    if (a.flag("--indica"))
+        return benchIndica(a.flag("--json"));
     const BenchRun runs[] = {
         {"implicit, converged (0.5 m, 0.5 ms)", Integrator::Implicit, 0.5, 5e-4},
         {"implicit, code-to-code grid (0.25 m, 0.5 ms)", Integrator::Implicit, 0.25, 5e-4},

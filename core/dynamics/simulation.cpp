@@ -47,6 +47,8 @@ SimulationResult runSimulation(const SimulationCase& c, const ProgressCallback& 
         out.resize(slots.size());
         for (std::size_t k = 0; k < slots.size(); ++k) {
             const auto [p, j] = slots[k];
+            if (j == 0 && sys.offLineContact(p, headX(p, t), out[k]))
+                continue;
             if (!sys.contactElement(p, j, headX(p, t), out[k])) {
                 // Off this wire: the element rides with the head and never touches.
                 out[k].b.index = {sys.pantographs()[p].first};

@@ -158,6 +158,28 @@ bool System::rayleighStructure(Vector& alpha, Vector& beta, SparseMatrix& extra)
     return true;
 }
 
+bool System::offLineContact(int p, double x, NonlinearElement& out) const {
+    double bestDistance = 1e300, height = 0.0;
+    for (const auto& cs : m_statics->catenaries) {
+        const auto& mesh = *cs.mesh;
+        const double a = mesh.x(0), b = mesh.x(mesh.nodeCount() - 1);
+        if (x >= a && x <= b)
+            return false;
+        const int node = x < a ? 0 : mesh.nodeCount() - 1;
+        const double d = x < a ? a - x : x - b;
+        if (d < bestDistance) {
+            bestDistance = d;
+            height = cs.design.staticState[fem::fullIndex(node, fem::Wire::Contact, false)];
+        }
+    }
+    out.b.index = {m_pantos[p].first};
+    out.b.value = {1.0};
+    out.law = contactLaw(p, 0);
+    out.law.offset = height - m_datum;
+    out.cacheKey = -1;
+    return true;
+}
+
 bool System::contactElement(int p, int j, double x, NonlinearElement& out) const {
     const int cat = j < static_cast<int>(m_statics->catenaries.size()) ? j : -1;
     if (cat < 0)

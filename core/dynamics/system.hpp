@@ -46,6 +46,10 @@ class System final : public SecondOrderSystem {
     // (g = static wire height under the head above the datum). False when the pantograph is
     // off that catenary's wire.
     bool contactElement(int p, int j, double x, NonlinearElement& out) const;
+    // A pantograph beyond the line's ends (entering or leaving): its first contact element
+    // presses on the contact wire's end, taken as rigid at the height of the nearest end support.
+    // False when the pantograph is under some contact wire.
+    bool offLineContact(int p, double x, NonlinearElement& out) const;
     // Absolute contact-wire height of catenary `cat` at x for the state u, m; and the static
     // height alone (u = 0).
     double contactWireHeight(int cat, double x, const Vector& u) const;

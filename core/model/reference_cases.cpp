@@ -112,6 +112,50 @@ SimulationCase en50318Case(double speedKmh) {
     return c;
 }
 
+SimulationCase overlapCase(int spans, int overlapSpans, double rise, int pantographs,
+                           double spacing, double speedKmh) {
+    if (spans < overlapSpans + 1 || overlapSpans < 1 || pantographs < 1 || pantographs > 4)
+        throw std::invalid_argument("overlapCase: needs more spans than overlapped ones");
+    SimulationCase c;
+    c.name = "overlap";
+    c.catenaries = {en50318Catenary(), en50318Catenary()};
+    for (auto& cat : c.catenaries)
+        cat.spans.resize(spans);
+    Catenary& out = c.catenaries[0];
+    Catenary& in = c.catenaries[1];
+    out.name = "tension section 1 (outgoing)";
+    in.name = "tension section 2 (incoming)";
+    const double h0 = out.spans[0].start.contactHeight;
+    out.lastSupport.contactHeight = h0 + rise;  // rises over its last span towards the anchor
+    in.startX = 60.0 * (spans - overlapSpans);
+    in.spans[0].start.contactHeight = h0 + rise;  // descends over its first span
+    PantographType p = en50318Pantograph();
+    p.contactElements = {ContactElement{}, ContactElement{}};
+    for (int i = 0; i < pantographs; ++i)
+        c.train.push_back(TrainPantograph{p, spacing * i});
+    const double lineEnd = in.startX + 60.0 * spans;
+    const double offset = spacing * (pantographs - 1);
+    c.operation = {kmhToMs(speedKmh), offset + 10.0, lineEnd - 10.0};
+    const double ov0 = in.startX, ov1 = 60.0 * spans;
+    c.evaluation = {ov0 - 120.0, ov1 + 120.0, 20.0, {ov0, 0.5 * (ov0 + ov1), ov1}};
+    c.solver.maxElementLength = 0.5;
+    c.solver.timeStep = 5.0e-4;
+    return c;
+}
+
+SimulationCase overlapDemoCase() {
+    SimulationCase c = overlapCase(10, 2, 0.3, 2, 200.0, 250.0);
+    c.name = "overlap-demo";
+    c.description =
+        "Two EN 50318:2002 catenaries of 10 spans with a 2-span overlap (480–600 m); "
+        "the outgoing contact wire rises 0.3 m to its end support, the incoming one "
+        "descends from 0.3 m; two reference pantographs 200 m apart at 250 km/h.";
+    c.operation.endX = 1070.0;
+    c.provenance = en50318Case(250.0).provenance;
+    c.provenance.push_back({"overlap geometry", "2 spans, 0.3 m rise at the end supports", "A"});
+    return c;
+}
+
 SimulationCase indicaCase(int test, int pantographs) {
     struct Row {
         int nv, np;
@@ -130,7 +174,9 @@ SimulationCase indicaCase(int test, int pantographs) {
         c.train.push_back(TrainPantograph{en50318Pantograph(), 20.0 * p});
     const double length = r.nv * r.lv;
     const double offset = 20.0 * (pantographs - 1);
-    c.operation = {kmhToMs(200.0), offset + 0.5, length - 0.5};
+    // The leading pantograph starts just past the first support (the others still behind the
+    // line, on the rigid wire end) and the run lasts until the last one leaves the last span.
+    c.operation = {kmhToMs(200.0), 0.5, length - 0.5 + offset};
     c.solver.maxElementLength = 0.25;
     c.solver.timeStep = 5.0e-4;
     c.evaluation = {0.0, length, 20.0, {}};

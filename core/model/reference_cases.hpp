@@ -15,6 +15,16 @@ SimulationCase en50318Case(double speedKmh);
 Catenary en50318Catenary();
 PantographType en50318Pantograph();
 
+// Two EN 50318 catenaries of `spans` spans each overlapping over `overlapSpans` spans: the
+// outgoing wire rises by `rise` over its last span to its end support, the incoming one descends
+// from `rise` above working height over its first span; both anchored (fixed) at their ends.
+// Pantographs (two contact elements each) `spacing` apart at `speedKmh`.
+SimulationCase overlapCase(int spans, int overlapSpans, double rise, int pantographs,
+                           double spacing, double speedKmh);
+// The bundled `overlap-demo`: 10 + 10 spans, 2-span overlap, 0.3 m rise, two pantographs 200 m
+// apart at 250 km/h.
+SimulationCase overlapDemoCase();
+
 // INDICA battery test 1–5 (Table 1) with n pantographs 20 m apart at 200 km/h.
 SimulationCase indicaCase(int test, int pantographs);
 

@@ -132,6 +132,49 @@ std::vector<std::string> validatePantograph(const PantographType& p, const std::
     return out;
 }
 
+std::vector<std::string> validateOverlap(const Catenary& a, const Catenary& b) {
+    std::vector<std::string> out;
+    const auto sa = a.supportPositions(), sb = b.supportPositions();
+    if (sa.empty() || sb.empty())
+        return out;
+    const double start = sb.front(), end = sa.back();
+    if (!(start < end - 1e-6) || start < sa.front()) {
+        out.push_back(
+            "overlap: catenary 2 must start inside catenary 1 (at one of its supports) "
+            "and catenary 1 end inside catenary 2, over at least one span.");
+        return out;
+    }
+    if (sb.back() <= sa.back())
+        out.push_back("overlap: catenary 2 must run on beyond the end of catenary 1.");
+    // In the overlap the two catenaries share their supports.
+    for (std::size_t i = 0; i < sb.size() && sb[i] <= end + 1e-6; ++i) {
+        bool found = false;
+        for (double x : sa)
+            found |= std::abs(x - sb[i]) < 1e-3;
+        if (!found)
+            out.push_back("overlap: support " + std::to_string(i + 1) + " of catenary 2 (x = " +
+                          num(sb[i]) + " m) does not coincide with a support of catenary 1.");
+    }
+    // Outside the overlap each contact wire runs at the working height (that of catenary 1's
+    // first support), within 0.1 m.
+    const double h0 = a.support(0).contactHeight;
+    for (std::size_t i = 0; i < sa.size(); ++i)
+        if (sa[i] < start - 1e-6 && std::abs(a.support(i).contactHeight - h0) > 0.1)
+            out.push_back("catenary 1, support " + std::to_string(i + 1) +
+                          ": the contact wire is " + num(a.support(i).contactHeight) +
+                          " m high outside the overlap, away "
+                          "from the working height " +
+                          num(h0) + " m.");
+    for (std::size_t i = 0; i < sb.size(); ++i)
+        if (sb[i] > end + 1e-6 && std::abs(b.support(i).contactHeight - h0) > 0.1)
+            out.push_back("catenary 2, support " + std::to_string(i + 1) +
+                          ": the contact wire is " + num(b.support(i).contactHeight) +
+                          " m high outside the overlap, away "
+                          "from the working height " +
+                          num(h0) + " m.");
+    return out;
+}
+
 std::vector<std::string> validateCase(const SimulationCase& c) {
     std::vector<std::string> out;
     if (c.catenaries.empty())
@@ -167,9 +210,22 @@ std::vector<std::string> validateCase(const SimulationCase& c) {
         double maxOffset = 0.0;
         for (const auto& p : c.train)
             maxOffset = std::max(maxOffset, p.offset);
-        if (o.startX - maxOffset < lineStart || o.endX > lineEnd)
-            out.push_back("operation: every pantograph must stay on the line (" + num(lineStart) +
-                          " to " + num(lineEnd) + " m) from start to end.");
+        // The leading pantograph starts on the line; the trailing one may still be behind the
+        // first support then, and the run may go on until it leaves the last span.
+        if (o.startX < lineStart || o.endX - maxOffset > lineEnd)
+            out.push_back(
+                "operation: the leading pantograph must start on the line and the last "
+                "one end on it (" +
+                num(lineStart) + " to " + num(lineEnd) + " m).");
+    }
+    if (c.catenaries.size() == 2) {
+        auto p = validateOverlap(c.catenaries[0], c.catenaries[1]);
+        out.insert(out.end(), p.begin(), p.end());
+        for (std::size_t i = 0; i < c.train.size(); ++i)
+            if (c.train[i].type.contactElements.size() != 2)
+                out.push_back("pantograph " + std::to_string(i + 1) +
+                              ": a line of two catenaries needs two contact elements on the head "
+                              "(one per contact wire, eq. 16).");
     }
     const auto& s = c.solver;
     if (!(s.maxElementLength > 0.0) || s.maxElementLength > 5.0)

@@ -24,6 +24,10 @@ class RunError : public std::runtime_error {
 
 std::vector<std::string> validateCatenary(const Catenary& c, const std::string& where);
 std::vector<std::string> validatePantograph(const PantographType& p, const std::string& where);
+// Two catenaries with overlapped spans: catenary 2 starts at a support of catenary 1 and runs on
+// beyond its end; in the overlap their supports coincide; outside it each contact wire is at
+// the working height.
+std::vector<std::string> validateOverlap(const Catenary& first, const Catenary& second);
 std::vector<std::string> validateCase(const SimulationCase& c);
 
 // Throws InputError with the first problem (and the count of others) when there are any.

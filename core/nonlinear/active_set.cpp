@@ -18,10 +18,6 @@ const Window& ActiveSetSolver::column(int dof) {
     auto it = m_columns.find(dof);
     if (it != m_columns.end())
         return it->second;
-    if (m_columns.size() > 4096) {  // bounded memory on long lines
-        m_columns.clear();
-        m_elements.clear();
-    }
     m_work.setZero(m_size);
     m_work[dof] = 1.0;
     m_solve(m_work);
@@ -77,6 +73,13 @@ const Window& ActiveSetSolver::z(const NonlinearElement& e, int i) {
 void ActiveSetSolver::solve(const std::vector<NonlinearElement>& el, Vector& u,
                             std::vector<char>& active, std::vector<double>& x) {
     const int n = static_cast<int>(el.size());
+    // Bounded memory on long lines; only here, so no window is dropped while in use below.
+    if (m_columns.size() > 4096) {
+        m_columns.clear();
+        m_elements.clear();
+    }
+    if (static_cast<int>(m_scratch.size()) < n)
+        m_scratch.resize(n);  // no reallocation later
     active.resize(n, 0);
     x.assign(n, 0.0);
     std::vector<double> sLin(n), s(n);

@@ -24,11 +24,14 @@ void requireSameCase(const SimulationCase& a, const SimulationCase& b) {
         CHECK(x.messengerWire.type.ei == y.messengerWire.type.ei);
         CHECK(x.rayleighAlpha == y.rayleighAlpha);
         CHECK(x.rayleighBeta == y.rayleighBeta);
+        CHECK(x.startX == y.startX);
+        CHECK(x.lastSupport.contactHeight == y.lastSupport.contactHeight);
         REQUIRE(x.spans.size() == y.spans.size());
         for (std::size_t s = 0; s < x.spans.size(); ++s) {
             CHECK(x.spans[s].length == y.spans[s].length);
             CHECK(x.spans[s].presag == y.spans[s].presag);
             CHECK(x.spans[s].start.encumbrance == y.spans[s].start.encumbrance);
+            CHECK(x.spans[s].start.contactHeight == y.spans[s].start.contactHeight);
             CHECK(x.spans[s].start.messengerSupport.stiffness ==
                   y.spans[s].start.messengerSupport.stiffness);
             REQUIRE(x.spans[s].droppers.size() == y.spans[s].droppers.size());
@@ -44,6 +47,8 @@ void requireSameCase(const SimulationCase& a, const SimulationCase& b) {
     }
     REQUIRE(a.train.size() == b.train.size());
     CHECK(a.train[0].type.masses == b.train[0].type.masses);
+    CHECK(a.train.back().offset == b.train.back().offset);
+    CHECK(a.train[0].type.contactElements.size() == b.train[0].type.contactElements.size());
     CHECK(a.train[0].type.stiffness == b.train[0].type.stiffness);
     CHECK(a.train[0].type.damping == b.train[0].type.damping);
     CHECK(a.train[0].type.staticForce == b.train[0].type.staticForce);
@@ -74,6 +79,10 @@ TEST_CASE("bundled EN 50318 cases are found by name and equal the built-in refer
             CHECK(!t.tag.empty());
     }
     CHECK(db::bundledCaseNames().contains("en50318-2002-250"));
+    const auto demo = db::readCaseFile(db::resolveCaseFile("overlap-demo"));
+    INFO(demo.errors.join("\n").toStdString());
+    REQUIRE(demo.ok());
+    requireSameCase(demo.simulationCase, overlapDemoCase());
 }
 
 TEST_CASE("a case survives a write and read back through a file", "[db]") {
