@@ -59,8 +59,8 @@ TEST_CASE("each invalid field has its own message", "[core][validation]") {
     SECTION("pantograph off the line") {
         c.operation.endX = 700.0;
         CHECK(firstProblem(c) ==
-              "operation: every pantograph must stay on the line (0 to 600 m) "
-              "from start to end.");
+              "operation: the leading pantograph must start on the line and "
+              "the last one end on it (0 to 600 m).");
     }
     SECTION("zero element length") {
         c.solver.maxElementLength = 0.0;
