@@ -1,7 +1,9 @@
-// catenaria-cli run --case <name|file.json> [--out DIR] [--json]
-// Runs any case and writes summary.json and CSV time series into DIR (default ./out/<case>).
+// catenaria-cli run --case <name|file.json> [--out DIR] [--report] [--video] [--json]
+// Runs any case and writes into DIR (default ./out/<case>): summary.json, CSV time series, the
+// five diagrams as PNG and PDF, and with the flags report.pdf and animation.mp4.
 #include <unistd.h>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QJsonDocument>
 #include <cstdio>
 
@@ -11,18 +13,49 @@
 #include "db/result_export.hpp"
 #include "dynamics/simulation.hpp"
 #include "model/validation.hpp"
+#include "ui/diagrams.hpp"
+#include "ui/report_pdf.hpp"
+#include "ui/video_export.hpp"
 
 namespace catenaria::cli {
 
 int commandRun(int argc, char** argv) {
-    const Args a = parseArgs(argc, argv, 2, {"--json"}, {"--case", "--out", "--db"});
+    const Args a =
+        parseArgs(argc, argv, 2, {"--json", "--report", "--video"},
+                  {"--case", "--out", "--db", "--video-size", "--fps", "--exaggeration"});
     if (!a.has("--case"))
         throw UsageError("run needs --case <name|file.json>");
     if (!a.positional.empty())
         throw UsageError("unexpected argument " + a.positional.front());
-    const SimulationCase c = loadCase(a.option("--case"));
+    ui::VideoOptions video;
+    if (a.has("--video-size")) {
+        const std::string s = a.option("--video-size");
+        const auto x = s.find('x');
+        if (x == std::string::npos)
+            throw UsageError("--video-size must be WIDTHxHEIGHT, e.g. 1280x720");
+        video.width = static_cast<int>(parseNumber(s.substr(0, x), "--video-size"));
+        video.height = static_cast<int>(parseNumber(s.substr(x + 1), "--video-size"));
+        if (video.width < 64 || video.height < 64 || video.width % 2 || video.height % 2)
+            throw InputError("--video-size: width and height must be even numbers of at least 64.");
+    }
+    if (a.has("--fps")) {
+        video.fps = static_cast<int>(parseNumber(a.option("--fps"), "--fps"));
+        if (video.fps < 1 || video.fps > 120)
+            throw InputError("--fps: must be within 1…120.");
+    }
+    if (a.has("--exaggeration")) {
+        video.animation.exaggeration = parseNumber(a.option("--exaggeration"), "--exaggeration");
+        if (!(video.animation.exaggeration >= 1.0))
+            throw InputError("--exaggeration: must be at least 1.");
+    }
+    SimulationCase c = loadCase(a.option("--case"));
+    // The video shows one frame per snapshot: store them at its frame rate.
+    if (a.flag("--video"))
+        c.solver.snapshotRate = video.fps;
     const QString out = QString::fromStdString(a.option("--out", "out/" + c.name));
     const bool tty = isatty(STDERR_FILENO);
+    QElapsedTimer total;
+    total.start();
     const auto r = dynamics::runSimulation(c, [&](const dynamics::Progress& p) {
         if (tty)
             std::fprintf(stderr, "\r  %5.1f %%  x = %7.1f m  t = %6.2f s  wall %6.1f s",
@@ -34,10 +67,36 @@ int commandRun(int argc, char** argv) {
     QString error;
     if (!db::writeRunOutputs(c, r, out, &error))
         throw RunError(error.toStdString());
+    const QStringList diagrams = ui::exportDiagrams(c, r, out, 1400, 700, &error);
+    if (!error.isEmpty())
+        throw RunError(error.toStdString());
+    ui::ReportInfo report;
+    if (a.flag("--report") &&
+        !ui::writeReport(c, r, QDir(out).filePath("report.pdf"), &report, &error))
+        throw RunError(error.toStdString());
+    ui::VideoReport vr;
+    if (a.flag("--video") &&
+        !ui::exportVideo(c, r, QDir(out).filePath("animation.mp4"), video, &vr, &error,
+                         [&](long done, long all) {
+                             if (tty)
+                                 std::fprintf(stderr, "\r  video frame %ld / %ld", done, all);
+                             return true;
+                         }))
+        throw RunError(error.toStdString());
+    if (tty && a.flag("--video"))
+        std::fprintf(stderr, "\n");
+    const double totalSeconds = total.nsecsElapsed() * 1e-9;
     if (a.flag("--json")) {
-        std::printf(
-            "%s\n",
-            QJsonDocument(db::summaryJson(c, r)).toJson(QJsonDocument::Indented).constData());
+        QJsonObject o = db::summaryJson(c, r);
+        o["total_wall_s"] = totalSeconds;
+        if (a.flag("--video"))
+            o["video"] = QJsonObject{{"frames", static_cast<double>(vr.frames)},
+                                     {"codec", vr.codec},
+                                     {"encode_s", vr.encodeSeconds},
+                                     {"fps_encoded", vr.frames / std::max(1e-9, vr.encodeSeconds)}};
+        if (a.flag("--report"))
+            o["report_pages"] = report.pages;
+        std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Indented).constData());
         return kExitOk;
     }
     std::printf("Case %s: %ld steps of %.4g ms, %d DOFs, %.2f s simulated in %.2f s (%s)\n",
@@ -52,8 +111,16 @@ int commandRun(int argc, char** argv) {
     }
     std::printf("  largest uplift at the evaluated supports: %.1f mm\n",
                 r.maxUpliftAtEvaluatedSupports * 1e3);
-    std::printf("Wrote %s/summary.json, contact_force.csv, motion.csv\n",
-                qPrintable(QDir(out).path()));
+    std::printf("Wrote %s: summary.json, contact_force.csv, motion.csv, %lld diagram files",
+                qPrintable(QDir(out).path()), static_cast<long long>(diagrams.size()));
+    if (a.flag("--report"))
+        std::printf(", report.pdf (%d pages)", report.pages);
+    if (a.flag("--video"))
+        std::printf(", animation.mp4 (%ld frames %dx%d, %s, %.0f frames/s encoded)", vr.frames,
+                    video.width, video.height, qPrintable(vr.codec),
+                    vr.frames / std::max(1e-9, vr.encodeSeconds));
+    std::printf("\n  solver %.2f s of %.2f s in all (%.0f %%)\n", r.wallSeconds, totalSeconds,
+                100.0 * r.wallSeconds / totalSeconds);
     return kExitOk;
 }
 

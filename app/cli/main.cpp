@@ -1,8 +1,10 @@
 // catenaria-cli: every run, validation, export and benchmark without a display.
+#include <QApplication>
 #include <QCoreApplication>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <string>
 
 #include "catenaria/version.hpp"
@@ -18,7 +20,8 @@ const char* kUsage =
     "Subcommands:\n"
     "  statics  --case <name|file.json> [--span N] [--force N] [--json]\n"
     "           dropper lengths, designed vs solved contact-wire heights, elasticity\n"
-    "  run      --case <name|file.json> [--out DIR] [--json]\n"
+    "  run      --case <name|file.json> [--out DIR] [--report] [--video] [--json]\n"
+    "           [--video-size WxH] [--fps N] [--exaggeration X]\n"
     "           runs a case; writes summary.json and CSV time series into DIR\n"
     "  validate en50318-2002 [--speed 250|300] [--integrator implicit|explicit] [--json]\n"
     "           the EN 50318:2002 reference case against the accepted ranges\n"
@@ -43,10 +46,21 @@ int usageError(const std::string& msg) {
 
 int main(int argc, char** argv) {
     using namespace catenaria::cli;
-    QCoreApplication app(argc, argv);
+    const std::string cmd = argc >= 2 ? argv[1] : "";
+    // `run` renders diagrams (and the report and video): it needs a QApplication, on Qt's
+    // offscreen platform when no display is available. Everything else uses QCoreApplication.
+    std::unique_ptr<QCoreApplication> app;
+    if (cmd == "run") {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") &&
+            qEnvironmentVariableIsEmpty("DISPLAY") &&
+            qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        app = std::make_unique<QApplication>(argc, argv);
+    } else {
+        app = std::make_unique<QCoreApplication>(argc, argv);
+    }
     if (argc < 2)
         return usageError("no subcommand given");
-    const std::string cmd = argv[1];
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
         std::fputs(kUsage, stdout);
         return kExitOk;

@@ -1,0 +1,198 @@
+#include "ui/animation_frame.hpp"
+
+#include <QObject>
+#include <QPainterPath>
+#include <algorithm>
+#include <cmath>
+
+namespace catenaria::ui {
+namespace {
+
+// Linear interpolation of a profile given at xs.
+double interp(const std::vector<double>& xs, const std::vector<float>& ys, double x) {
+    if (x <= xs.front())
+        return ys.front();
+    if (x >= xs.back())
+        return ys.back();
+    const auto it = std::upper_bound(xs.begin(), xs.end(), x);
+    const std::size_t j = it - xs.begin();
+    const double t = (x - xs[j - 1]) / (xs[j] - xs[j - 1]);
+    return ys[j - 1] + t * (ys[j] - ys[j - 1]);
+}
+
+double interpD(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
+    if (x <= xs.front())
+        return ys.front();
+    if (x >= xs.back())
+        return ys.back();
+    const auto it = std::upper_bound(xs.begin(), xs.end(), x);
+    const std::size_t j = it - xs.begin();
+    const double t = (x - xs[j - 1]) / (xs[j] - xs[j - 1]);
+    return ys[j - 1] + t * (ys[j] - ys[j - 1]);
+}
+
+const QColor kWire[] = {QColor(20, 70, 160), QColor(170, 50, 30)};
+
+}  // namespace
+
+void drawAnimationFrame(QPainter& p, QSize size, const SimulationCase& c,
+                        const dynamics::SimulationResult& r, std::size_t k,
+                        const AnimationOptions& o) {
+    p.setRenderHint(QPainter::Antialiasing);
+    p.fillRect(QRect(QPoint(0, 0), size), Qt::white);
+    if (r.snapshots.empty() || r.grids.empty())
+        return;
+    k = std::min(k, r.snapshots.size() - 1);
+    const auto& snap = r.snapshots[k];
+    const double w = size.width(), h = size.height();
+    const double top = 0.62 * h;  // elevation view above, force trace below
+
+    // Horizontal window.
+    double lineA = 1e300, lineB = -1e300;
+    for (const auto& g : r.grids)
+        lineA = std::min(lineA, g.x.front()), lineB = std::max(lineB, g.x.back());
+    double xa = lineA, xb = lineB;
+    const double lead = snap.pantographX.empty() ? lineA : snap.pantographX.front();
+    if (o.followPantograph) {
+        xa =
+            std::clamp(lead - 0.6 * o.windowLength, lineA, std::max(lineA, lineB - o.windowLength));
+        xb = xa + o.windowLength;
+    }
+    // Vertical: static heights true to scale relative to the datum plus exaggerated motion.
+    const double datum = c.catenaries.front().support(0).contactHeight;
+    double hiStatic = datum + 1.3;
+    for (const auto& cat : c.catenaries)
+        for (std::size_t s = 0; s <= cat.spans.size(); ++s)
+            hiStatic =
+                std::max(hiStatic, cat.support(s).contactHeight + cat.support(s).encumbrance);
+    // Room for the exaggerated motion: about 100 mm of uplift.
+    const double yLow = datum - 0.9, yHigh = hiStatic + 0.2 + 0.1 * o.exaggeration;
+    auto X = [&](double x) { return 40.0 + (w - 80.0) * (x - xa) / (xb - xa); };
+    auto Y = [&](double y) { return 30.0 + (top - 50.0) * (yHigh - y) / (yHigh - yLow); };
+    auto exaggerated = [&](double statik, double actual) {
+        return statik + o.exaggeration * (actual - statik);
+    };
+
+    // Supports.
+    p.setPen(QPen(QColor(150, 150, 150), 2));
+    for (const auto& cat : c.catenaries) {
+        const auto sx = cat.supportPositions();
+        for (std::size_t s = 0; s < sx.size(); ++s)
+            if (sx[s] >= xa - 1 && sx[s] <= xb + 1)
+                p.drawLine(QPointF(X(sx[s]), Y(yLow + 0.1)),
+                           QPointF(X(sx[s]), Y(cat.support(s).contactHeight +
+                                               cat.support(s).encumbrance + 0.25)));
+    }
+    // Wires and droppers, per catenary.
+    for (std::size_t cat = 0; cat < r.grids.size() && cat < snap.contactWire.size(); ++cat) {
+        const auto& g = r.grids[cat];
+        const auto& cw = snap.contactWire[cat];
+        const auto& mw = snap.messengerWire[cat];
+        QPainterPath pc, pm;
+        bool started = false;
+        const int samples = 800;
+        for (int i = 0; i <= samples; ++i) {
+            const double x = xa + (xb - xa) * i / samples;
+            if (x < g.x.front() || x > g.x.back())
+                continue;
+            const double yc = exaggerated(interpD(g.x, g.staticContact, x), interp(g.x, cw, x));
+            const double ym = exaggerated(interpD(g.x, g.staticMessenger, x), interp(g.x, mw, x));
+            if (!started) {
+                pc.moveTo(X(x), Y(yc));
+                pm.moveTo(X(x), Y(ym));
+                started = true;
+            } else {
+                pc.lineTo(X(x), Y(yc));
+                pm.lineTo(X(x), Y(ym));
+            }
+        }
+        p.setPen(QPen(QColor(120, 120, 120), 1));
+        const Catenary& catenary = c.catenaries[cat];
+        const auto sx = catenary.supportPositions();
+        for (std::size_t s = 0; s < catenary.spans.size(); ++s)
+            for (const auto& d : catenary.spans[s].droppers) {
+                const double x = sx[s] + d.position;
+                if (x < xa || x > xb)
+                    continue;
+                const double yc = exaggerated(interpD(g.x, g.staticContact, x), interp(g.x, cw, x));
+                const double ym =
+                    exaggerated(interpD(g.x, g.staticMessenger, x), interp(g.x, mw, x));
+                p.drawLine(QPointF(X(x), Y(yc)), QPointF(X(x), Y(ym)));
+            }
+        p.setPen(QPen(kWire[cat % 2], 2));
+        p.drawPath(pc);
+        p.setPen(QPen(kWire[cat % 2].lighter(130), 2));
+        p.drawPath(pm);
+    }
+    // Pantographs: head bar, frame drawn as a triangle down to the roof.
+    for (std::size_t i = 0; i < snap.pantographX.size(); ++i) {
+        const double x = snap.pantographX[i];
+        if (x < xa || x > xb)
+            continue;
+        // The head at its (exaggerated) height; the frame drawn schematically as a knee halfway
+        // down to the roof (the masses' own motion is in the position/time diagram).
+        const auto& m = snap.pantographMass[i];
+        const double roof = yLow + 0.1;
+        const double head = datum + o.exaggeration * (m.front() - datum);
+        const QPointF top(X(x), Y(head)), knee(X(x) - 22, Y(0.5 * (head + roof))),
+            base(X(x) + 8, Y(roof));
+        p.setPen(QPen(QColor(40, 40, 40), 4));
+        p.drawLine(top + QPointF(-22, 0), top + QPointF(22, 0));
+        p.setPen(QPen(QColor(40, 40, 40), 2));
+        p.drawLine(top, knee);
+        p.drawLine(knee, base);
+        p.drawEllipse(knee, 3, 3);
+        p.fillRect(QRectF(X(x) - 30, Y(roof), 60, 6), QColor(90, 90, 90));
+    }
+    // Text.
+    p.setPen(Qt::black);
+    p.setFont(QFont("DejaVu Sans", 11));
+    p.drawText(QPointF(45, 22), QObject::tr("%1   t = %2 s   x = %3 m   vertical exaggeration × %4")
+                                    .arg(QString::fromStdString(c.name))
+                                    .arg(snap.time, 0, 'f', 2)
+                                    .arg(lead, 0, 'f', 1)
+                                    .arg(o.exaggeration, 0, 'f', 0));
+
+    // Contact-force trace of the leading pantograph, up to now.
+    const QRectF trace(40, top + 10, w - 80, h - top - 40);
+    p.setPen(QPen(QColor(200, 200, 200), 1));
+    p.drawRect(trace);
+    const auto& ps = r.pantographs.front();
+    double fmax = 50.0;
+    for (double f : ps.totalFiltered)
+        fmax = std::max(fmax, f);
+    fmax = std::ceil(fmax / 50.0) * 50.0;
+    auto FY = [&](double f) { return trace.bottom() - trace.height() * f / fmax; };
+    auto FX = [&](double x) {
+        return trace.left() + trace.width() * (x - lineA) / (lineB - lineA);
+    };
+    p.setFont(QFont("DejaVu Sans", 9));
+    for (double f = 0; f <= fmax; f += 50.0) {
+        p.setPen(QPen(QColor(230, 230, 230), 1));
+        p.drawLine(QPointF(trace.left(), FY(f)), QPointF(trace.right(), FY(f)));
+        p.setPen(Qt::darkGray);
+        p.drawText(QPointF(4, FY(f) + 4), QString::number(f, 'f', 0));
+    }
+    QPainterPath fp;
+    bool started = false;
+    const std::size_t stride = std::max<std::size_t>(1, ps.position.size() / 3000);
+    for (std::size_t i = 0; i < ps.position.size() && r.time[i] <= snap.time; i += stride) {
+        const QPointF pt(FX(ps.position[i]), FY(std::max(0.0, ps.totalFiltered[i])));
+        if (!started)
+            fp.moveTo(pt), started = true;
+        else
+            fp.lineTo(pt);
+    }
+    p.setPen(QPen(QColor(31, 119, 180), 1.5));
+    p.drawPath(fp);
+    if (started) {
+        p.setBrush(QColor(214, 39, 40));
+        p.drawEllipse(fp.currentPosition(), 4, 4);
+        p.setBrush(Qt::NoBrush);
+    }
+    p.setPen(Qt::black);
+    p.drawText(QPointF(trace.left() + 6, trace.top() + 14),
+               QObject::tr("contact force of pantograph 1, filtered [N] along the line"));
+}
+
+}  // namespace catenaria::ui

@@ -1,0 +1,392 @@
+#include "ui/diagrams.hpp"
+
+#include <qcustomplot.h>
+
+#include <QDir>
+#include <algorithm>
+#include <cmath>
+
+#include "post/statistics.hpp"
+
+namespace catenaria::ui {
+namespace {
+
+const QColor kColours[] = {QColor(31, 119, 180),  QColor(214, 39, 40),  QColor(44, 160, 44),
+                           QColor(148, 103, 189), QColor(255, 127, 14), QColor(23, 190, 207)};
+
+QColor colour(int i) {
+    return kColours[i % 6];
+}
+
+// Decimates (x, y) to at most ~4000 points by min/max per bucket so peaks stay visible.
+void addDecimated(QCPGraph* g, const std::vector<double>& x, const std::vector<double>& y) {
+    const std::size_t n = std::min(x.size(), y.size());
+    const std::size_t buckets = 2000;
+    if (n <= 2 * buckets) {
+        g->setData(QVector<double>(x.begin(), x.begin() + n),
+                   QVector<double>(y.begin(), y.begin() + n), true);
+        return;
+    }
+    QVector<double> xs, ys;
+    const std::size_t per = (n + buckets - 1) / buckets;
+    for (std::size_t b = 0; b < n; b += per) {
+        const std::size_t e = std::min(n, b + per);
+        auto mn = std::min_element(y.begin() + b, y.begin() + e);
+        auto mx = std::max_element(y.begin() + b, y.begin() + e);
+        auto first = mn < mx ? mn : mx, second = mn < mx ? mx : mn;
+        xs << x[first - y.begin()] << x[second - y.begin()];
+        ys << *first << *second;
+    }
+    g->setData(xs, ys, true);
+}
+
+void style(QCustomPlot& p, const QString& title, const QString& xl, const QString& yl) {
+    p.clearPlottables();
+    p.clearItems();
+    p.plotLayout()->insertRow(0);
+    auto* t = new QCPTextElement(&p, title, QFont("DejaVu Sans", 11, QFont::Bold));
+    p.plotLayout()->addElement(0, 0, t);
+    p.xAxis->setLabel(xl);
+    p.yAxis->setLabel(yl);
+    p.legend->setVisible(true);
+    p.legend->setFont(QFont("DejaVu Sans", 8));
+    p.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    p.setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+}
+
+QCPItemStraightLine* hline(QCustomPlot& p, double y, const QColor& c, Qt::PenStyle s) {
+    auto* l = new QCPItemStraightLine(&p);
+    l->point1->setCoords(0, y);
+    l->point2->setCoords(1, y);
+    l->setPen(QPen(c, 1.2, s));
+    return l;
+}
+
+QCPItemStraightLine* vline(QCustomPlot& p, double x, const QColor& c, Qt::PenStyle s) {
+    auto* l = new QCPItemStraightLine(&p);
+    l->point1->setCoords(x, 0);
+    l->point2->setCoords(x, 1);
+    l->setPen(QPen(c, 1.2, s));
+    return l;
+}
+
+void efforts(QCustomPlot& p, const SimulationCase& c, const dynamics::SimulationResult& r) {
+    style(p, QObject::tr("Efforts — contact force along the line"),
+          QObject::tr("position of the pantograph [m]"), QObject::tr("contact force [N]"));
+    for (std::size_t i = 0; i < r.pantographs.size(); ++i) {
+        const auto& ps = r.pantographs[i];
+        auto* raw = p.addGraph();
+        addDecimated(raw, ps.position, ps.totalForce);
+        QColor light = colour(static_cast<int>(i));
+        light.setAlpha(70);
+        raw->setPen(QPen(light, 1));
+        raw->setName(QObject::tr("pantograph %1 raw").arg(i + 1));
+        auto* f = p.addGraph();
+        addDecimated(f, ps.position, ps.totalFiltered);
+        f->setPen(QPen(colour(static_cast<int>(i)), 1.6));
+        f->setName(QObject::tr("pantograph %1, 0–%2 Hz").arg(i + 1).arg(c.evaluation.filterCutoff));
+        if (ps.contacts.size() > 1)
+            for (std::size_t j = 0; j < ps.contacts.size(); ++j) {
+                auto* g = p.addGraph();
+                addDecimated(g, ps.position, ps.contacts[j].filtered);
+                g->setPen(QPen(colour(static_cast<int>(i + j + 2)), 1.0, Qt::DashLine));
+                g->setName(QObject::tr("pantograph %1, wire %2").arg(i + 1).arg(j + 1));
+            }
+    }
+    vline(p, c.evaluation.windowStart, Qt::gray, Qt::DotLine);
+    vline(p, c.evaluation.windowEnd, Qt::gray, Qt::DotLine);
+    hline(p, 0.0, Qt::black, Qt::SolidLine);
+    p.rescaleAxes();
+    p.yAxis->setRangeLower(std::min(0.0, p.yAxis->range().lower) - 10.0);
+    p.yAxis->setRangeUpper(p.yAxis->range().upper * 1.1);
+}
+
+void elevation(QCustomPlot& p, const SimulationCase&, const dynamics::SimulationResult& r) {
+    style(p, QObject::tr("Elevation — contact point height"),
+          QObject::tr("position of the pantograph [m]"), QObject::tr("height [m]"));
+    for (std::size_t cat = 0; cat < r.grids.size(); ++cat) {
+        auto* g = p.addGraph();
+        addDecimated(g, r.grids[cat].x, r.grids[cat].staticContact);
+        g->setPen(QPen(QColor(120, 120, 120), 1.2, Qt::DashLine));
+        g->setName(QObject::tr("static contact wire %1").arg(cat + 1));
+    }
+    for (std::size_t i = 0; i < r.pantographs.size(); ++i) {
+        const auto& ps = r.pantographs[i];
+        std::vector<double> x;
+        for (int k : r.outputIndex)
+            x.push_back(ps.position[k]);
+        auto* g = p.addGraph();
+        addDecimated(g, x, ps.contactHeight);
+        g->setPen(QPen(colour(static_cast<int>(i)), 1.4));
+        g->setName(QObject::tr("contact point, pantograph %1").arg(i + 1));
+    }
+    p.rescaleAxes();
+    const auto yr = p.yAxis->range();
+    p.yAxis->setRange(yr.lower - 0.02, yr.upper + 0.05);
+}
+
+void distribution(QCustomPlot& p, const SimulationCase& c, const dynamics::SimulationResult& r) {
+    style(p, QObject::tr("Distribution of forces in the evaluation window"),
+          QObject::tr("contact force, filtered [N]"), QObject::tr("probability density [1/N]"));
+    const auto& ps = r.pantographs.front();
+    const auto& s = ps.totalStats;
+    const int bins = 40;
+    const double a = std::floor(std::min(s.min, s.statMin) / 5.0) * 5.0 - 5.0;
+    const double b = std::ceil(std::max(s.max, s.statMax) / 5.0) * 5.0 + 5.0;
+    const double width = (b - a) / bins;
+    QVector<double> centres(bins), density(bins, 0.0);
+    for (int k = 0; k < bins; ++k)
+        centres[k] = a + (k + 0.5) * width;
+    int count = 0;
+    for (std::size_t i = 0; i < ps.totalFiltered.size(); ++i) {
+        if (ps.position[i] < c.evaluation.windowStart || ps.position[i] > c.evaluation.windowEnd)
+            continue;
+        const int k = static_cast<int>((ps.totalFiltered[i] - a) / width);
+        if (k >= 0 && k < bins)
+            density[k] += 1.0;
+        ++count;
+    }
+    for (double& d : density)
+        d /= std::max(1, count) * width;
+    auto* bars = new QCPBars(p.xAxis, p.yAxis);
+    bars->setData(centres, density);
+    bars->setWidth(width * 0.95);
+    bars->setBrush(QColor(31, 119, 180, 120));
+    bars->setPen(QPen(QColor(31, 119, 180)));
+    bars->setName(QObject::tr("pantograph 1, %1 samples").arg(count));
+    auto* normal = p.addGraph();
+    QVector<double> xs, ys;
+    for (int k = 0; k <= 200; ++k) {
+        const double x = a + (b - a) * k / 200.0;
+        xs << x;
+        ys << (s.sigma > 0 ? std::exp(-0.5 * std::pow((x - s.mean) / s.sigma, 2)) /
+                                 (s.sigma * std::sqrt(2 * M_PI))
+                           : 0.0);
+    }
+    normal->setData(xs, ys);
+    normal->setPen(QPen(QColor(214, 39, 40), 1.6));
+    normal->setName(
+        QObject::tr("normal fit: Fm %1 N, σ %2 N").arg(s.mean, 0, 'f', 1).arg(s.sigma, 0, 'f', 1));
+    vline(p, s.mean, QColor(44, 160, 44), Qt::SolidLine);
+    vline(p, s.statMax, QColor(255, 127, 14), Qt::DashLine);
+    vline(p, s.statMin, QColor(255, 127, 14), Qt::DashLine);
+    auto* label = new QCPItemText(&p);
+    label->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+    label->position->setType(QCPItemPosition::ptAxisRectRatio);
+    label->position->setCoords(0.02, 0.04);
+    label->setText(QObject::tr("Fm − 3σ = %1 N   Fm = %2 N   Fm + 3σ = %3 N")
+                       .arg(s.statMin, 0, 'f', 1)
+                       .arg(s.mean, 0, 'f', 1)
+                       .arg(s.statMax, 0, 'f', 1));
+    label->setFont(QFont("DejaVu Sans", 8));
+    p.rescaleAxes();
+    p.xAxis->setRange(a, b);
+    p.yAxis->setRange(0, p.yAxis->range().upper * 1.2);
+}
+
+void effortElevation(QCustomPlot& p, const SimulationCase&, const dynamics::SimulationResult& r) {
+    style(p, QObject::tr("Effort / elevation"),
+          QObject::tr("contact point above its static height [mm]"),
+          QObject::tr("contact force, filtered [N]"));
+    for (std::size_t i = 0; i < r.pantographs.size(); ++i) {
+        const auto& ps = r.pantographs[i];
+        QVector<double> x, y;
+        const std::size_t stride = std::max<std::size_t>(1, r.outputIndex.size() / 4000);
+        for (std::size_t k = 0; k < r.outputIndex.size(); k += stride) {
+            const double up = (ps.contactHeight[k] - ps.staticContactHeight[k]) * 1e3;
+            if (!std::isfinite(up))
+                continue;
+            x << up;
+            y << ps.totalFiltered[r.outputIndex[k]];
+        }
+        auto* g = p.addGraph();
+        g->setData(x, y, false);
+        g->setLineStyle(QCPGraph::lsNone);
+        g->setScatterStyle(
+            QCPScatterStyle(QCPScatterStyle::ssDisc, colour(static_cast<int>(i)), 2.5));
+        g->setName(QObject::tr("pantograph %1").arg(i + 1));
+    }
+    p.rescaleAxes();
+}
+
+// Uplift of the running contact wire (the lowest one where two overlap) at x for snapshot k, m.
+double runningUplift(const dynamics::SimulationResult& r, std::size_t k, double x) {
+    double best = 1e300, uplift = 0.0;
+    for (std::size_t cat = 0; cat < r.grids.size(); ++cat) {
+        const auto& g = r.grids[cat];
+        if (x < g.x.front() || x > g.x.back())
+            continue;
+        const auto it = std::upper_bound(g.x.begin(), g.x.end(), x);
+        const std::size_t j =
+            std::min<std::size_t>(std::max<std::ptrdiff_t>(1, it - g.x.begin()), g.x.size() - 1);
+        const double t = (x - g.x[j - 1]) / (g.x[j] - g.x[j - 1]);
+        const double h0 =
+            g.staticContact[j - 1] + t * (g.staticContact[j] - g.staticContact[j - 1]);
+        const auto& w = r.snapshots[k].contactWire[cat];
+        const double h = w[j - 1] + t * (w[j] - w[j - 1]);
+        if (h0 < best)
+            best = h0, uplift = h - h0;
+    }
+    return uplift;
+}
+
+void positionTime(QCustomPlot& p, const SimulationCase&, const dynamics::SimulationResult& r) {
+    style(p, QObject::tr("Position / time"), QObject::tr("time [s]"),
+          QObject::tr("height above the datum [mm]"));
+    std::vector<double> t;
+    for (int k : r.outputIndex)
+        t.push_back(r.time[k]);
+    for (std::size_t i = 0; i < r.pantographs.size(); ++i) {
+        const auto& ps = r.pantographs[i];
+        for (std::size_t m = 0; m < ps.massHeight.size(); ++m) {
+            std::vector<double> y;
+            for (double v : ps.massHeight[m])
+                y.push_back(v * 1e3);
+            auto* g = p.addGraph();
+            addDecimated(g, t, y);
+            g->setPen(QPen(colour(static_cast<int>(i * 3 + m)), 1.3,
+                           m == 0 ? Qt::SolidLine : Qt::DashLine));
+            g->setName(m == 0 ? QObject::tr("pantograph %1 head").arg(i + 1)
+                              : QObject::tr("pantograph %1 mass %2").arg(i + 1).arg(m + 1));
+        }
+    }
+    // Contact wire at the supports of the evaluation (uplift above the static state).
+    int shown = 0;
+    for (std::size_t s = 0; s < r.supportX.size() && shown < 3; ++s) {
+        if (r.supportX[s] <= r.pantographs.front().position.front() || r.supportUplift[s].empty())
+            continue;
+        double peak = 0.0;
+        for (double u : r.supportUplift[s])
+            peak = std::max(peak, u);
+        if (peak < 1e-4)
+            continue;
+        std::vector<double> y;
+        for (double u : r.supportUplift[s])
+            y.push_back(u * 1e3);
+        auto* g = p.addGraph();
+        addDecimated(g, t, y);
+        g->setPen(QPen(QColor(90, 90, 90), 1.0, Qt::DotLine));
+        g->setName(QObject::tr("contact wire at support x = %1 m").arg(r.supportX[s]));
+        ++shown;
+        s += 2;  // every third support, to keep the legend short
+    }
+    p.rescaleAxes();
+    // Space–time colour map of the running contact wire's uplift.
+    if (r.snapshots.empty() || r.grids.empty())
+        return;
+    auto* rect = new QCPAxisRect(&p);
+    p.plotLayout()->addElement(2, 0, rect);
+    rect->axis(QCPAxis::atBottom)->setLabel(QObject::tr("position along the line [m]"));
+    rect->axis(QCPAxis::atLeft)->setLabel(QObject::tr("time [s]"));
+    double x0 = 1e300, x1 = -1e300;
+    for (const auto& g : r.grids)
+        x0 = std::min(x0, g.x.front()), x1 = std::max(x1, g.x.back());
+    const int nx = 600, nt = static_cast<int>(r.snapshots.size());
+    auto* map = new QCPColorMap(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    map->data()->setSize(nx, nt);
+    map->data()->setRange(QCPRange(x0, x1),
+                          QCPRange(r.snapshots.front().time, r.snapshots.back().time));
+    for (int k = 0; k < nt; ++k)
+        for (int ix = 0; ix < nx; ++ix)
+            map->data()->setCell(ix, k, 1e3 * runningUplift(r, k, x0 + (x1 - x0) * ix / (nx - 1)));
+    auto* scale = new QCPColorScale(&p);
+    p.plotLayout()->addElement(2, 1, scale);
+    scale->setLabel(QObject::tr("uplift [mm]"));
+    map->setColorScale(scale);
+    map->setGradient(QCPColorGradient::gpJet);
+    map->rescaleDataRange(true);
+    rect->axis(QCPAxis::atBottom)->setRange(x0, x1);
+    rect->axis(QCPAxis::atLeft)->setRange(r.snapshots.front().time, r.snapshots.back().time);
+    auto* group = new QCPMarginGroup(&p);
+    p.axisRect(0)->setMarginGroup(QCP::msLeft | QCP::msRight, group);
+    rect->setMarginGroup(QCP::msLeft | QCP::msRight, group);
+    scale->setMarginGroup(QCP::msTop | QCP::msBottom, group);
+}
+
+}  // namespace
+
+QString diagramTitle(Diagram d) {
+    switch (d) {
+        case Diagram::Efforts:
+            return QObject::tr("Efforts");
+        case Diagram::Elevation:
+            return QObject::tr("Elevation");
+        case Diagram::Distribution:
+            return QObject::tr("Distribution of forces");
+        case Diagram::EffortElevation:
+            return QObject::tr("Effort / elevation");
+        case Diagram::PositionTime:
+            return QObject::tr("Position / time");
+    }
+    return {};
+}
+
+QString diagramFileStem(Diagram d) {
+    switch (d) {
+        case Diagram::Efforts:
+            return "efforts";
+        case Diagram::Elevation:
+            return "elevation";
+        case Diagram::Distribution:
+            return "distribution";
+        case Diagram::EffortElevation:
+            return "effort_elevation";
+        case Diagram::PositionTime:
+            return "position_time";
+    }
+    return {};
+}
+
+void drawDiagram(QCustomPlot& plot, Diagram d, const SimulationCase& c,
+                 const dynamics::SimulationResult& r) {
+    // Start from a plain layout: one title row and one axis rect.
+    plot.plotLayout()->clear();
+    plot.plotLayout()->addElement(0, 0, new QCPAxisRect(&plot));
+    plot.xAxis = plot.axisRect()->axis(QCPAxis::atBottom);
+    plot.yAxis = plot.axisRect()->axis(QCPAxis::atLeft);
+    plot.xAxis2 = plot.axisRect()->axis(QCPAxis::atTop);
+    plot.yAxis2 = plot.axisRect()->axis(QCPAxis::atRight);
+    plot.legend = new QCPLegend;
+    plot.axisRect()->insetLayout()->addElement(plot.legend, Qt::AlignTop | Qt::AlignRight);
+    plot.legend->setLayer("legend");
+    switch (d) {
+        case Diagram::Efforts:
+            efforts(plot, c, r);
+            break;
+        case Diagram::Elevation:
+            elevation(plot, c, r);
+            break;
+        case Diagram::Distribution:
+            distribution(plot, c, r);
+            break;
+        case Diagram::EffortElevation:
+            effortElevation(plot, c, r);
+            break;
+        case Diagram::PositionTime:
+            positionTime(plot, c, r);
+            break;
+    }
+    plot.replot();
+}
+
+QStringList exportDiagrams(const SimulationCase& c, const dynamics::SimulationResult& r,
+                           const QString& dir, int width, int height, QString* error) {
+    QStringList files;
+    QDir().mkpath(dir);
+    QCustomPlot plot;
+    plot.resize(width, height);
+    for (Diagram d : kAllDiagrams) {
+        drawDiagram(plot, d, c, r);
+        const QString stem = QDir(dir).filePath(diagramFileStem(d));
+        const int h = d == Diagram::PositionTime ? height * 3 / 2 : height;
+        if (!plot.savePng(stem + ".png", width, h) || !plot.savePdf(stem + ".pdf", width, h)) {
+            if (error)
+                *error = QObject::tr("%1: the diagram cannot be written.").arg(stem);
+            return files;
+        }
+        files << stem + ".png" << stem + ".pdf";
+    }
+    return files;
+}
+
+}  // namespace catenaria::ui

@@ -1,0 +1,36 @@
+// The paper's five result diagrams (section 7, Fig. 4–5) drawn with QCustomPlot from a run:
+// efforts, elevation, distribution of forces, effort/elevation, position/time (with a
+// space–time colour map of the contact wire's uplift). Used by the results window, the PDF
+// report and the command line's PNG/PDF export. GUI thread only (widgets).
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+#include "dynamics/simulation.hpp"
+#include "model/simulation_case.hpp"
+
+class QCustomPlot;
+
+namespace catenaria::ui {
+
+enum class Diagram { Efforts, Elevation, Distribution, EffortElevation, PositionTime };
+
+inline constexpr Diagram kAllDiagrams[] = {Diagram::Efforts, Diagram::Elevation,
+                                           Diagram::Distribution, Diagram::EffortElevation,
+                                           Diagram::PositionTime};
+
+QString diagramTitle(Diagram d);
+QString diagramFileStem(
+    Diagram d);  // efforts, elevation, distribution, effort_elevation, position_time
+
+// Fills `plot` (cleared first) with the diagram. The plot keeps no reference to the result.
+void drawDiagram(QCustomPlot& plot, Diagram d, const SimulationCase& c,
+                 const dynamics::SimulationResult& r);
+
+// Writes <stem>.png and <stem>.pdf of every diagram into dir (width × height pixels). Returns
+// the files written; on failure sets *error.
+QStringList exportDiagrams(const SimulationCase& c, const dynamics::SimulationResult& r,
+                           const QString& dir, int width, int height, QString* error);
+
+}  // namespace catenaria::ui
