@@ -90,7 +90,7 @@ void drawAnimationFrame(QPainter& p, QSize size, const SimulationCase& c,
         const auto& mw = snap.messengerWire[cat];
         QPainterPath pc, pm;
         bool started = false;
-        const int samples = 800;
+        const int samples = 400;
         for (int i = 0; i <= samples; ++i) {
             const double x = xa + (xb - xa) * i / samples;
             if (x < g.x.front() || x > g.x.back())
@@ -175,7 +175,7 @@ void drawAnimationFrame(QPainter& p, QSize size, const SimulationCase& c,
     }
     QPainterPath fp;
     bool started = false;
-    const std::size_t stride = std::max<std::size_t>(1, ps.position.size() / 3000);
+    const std::size_t stride = std::max<std::size_t>(1, ps.position.size() / 1000);
     for (std::size_t i = 0; i < ps.position.size() && r.time[i] <= snap.time; i += stride) {
         const QPointF pt(FX(ps.position[i]), FY(std::max(0.0, ps.totalFiltered[i])));
         if (!started)

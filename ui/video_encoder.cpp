@@ -101,7 +101,7 @@ bool VideoEncoder::open(const QString& path, int width, int height, int fps, QSt
     m->codec->pix_fmt = AV_PIX_FMT_YUV420P;
     m->codec->gop_size = fps;
     if (codec->id == AV_CODEC_ID_H264) {
-        av_opt_set(m->codec->priv_data, "preset", "veryfast", 0);
+        av_opt_set(m->codec->priv_data, "preset", "ultrafast", 0);
         av_opt_set(m->codec->priv_data, "crf", "23", 0);
     } else {
         m->codec->bit_rate = 6'000'000;

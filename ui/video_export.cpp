@@ -4,6 +4,7 @@
 #include <QFile>
 #include <QImage>
 #include <QObject>
+#include <future>
 
 #include "ui/video_encoder.hpp"
 
@@ -22,22 +23,42 @@ bool exportVideo(const SimulationCase& c, const dynamics::SimulationResult& r, c
     VideoEncoder enc;
     if (!enc.open(path, o.width, o.height, o.fps, error))
         return false;
-    QImage image(o.width, o.height, QImage::Format_RGB32);
     const long total = static_cast<long>(r.snapshots.size());
-    for (long k = 0; k < total; ++k) {
-        {
-            QPainter painter(&image);
-            drawAnimationFrame(painter, image.size(), c, r, static_cast<std::size_t>(k),
-                               o.animation);
-        }
-        if (!enc.addFrame(image, error))
-            return false;
-        if (progress && !progress(k + 1, total)) {
+    // Pipeline: the next frame is drawn on a second thread while this one is encoded (QPainter
+    // on separate QImages is thread-safe).
+    auto draw = [&](long k) {
+        QImage image(o.width, o.height, QImage::Format_RGB32);
+        QPainter painter(&image);
+        drawAnimationFrame(painter, image.size(), c, r, static_cast<std::size_t>(k), o.animation);
+        painter.end();
+        return image;
+    };
+    // Two frames in flight: drawing, not encoding, is the long pole.
+    std::future<QImage> next = std::async(std::launch::async, draw, 0L);
+    std::future<QImage> after =
+        total > 1 ? std::async(std::launch::async, draw, 1L) : std::future<QImage>();
+    auto stop = [&](bool removeFile) {
+        if (next.valid())
+            next.wait();
+        if (after.valid())
+            after.wait();
+        if (removeFile) {
             enc.finish(nullptr);
             QFile::remove(path);
+        }
+        return false;
+    };
+    for (long k = 0; k < total; ++k) {
+        const QImage image = next.get();
+        next = std::move(after);
+        if (k + 2 < total)
+            after = std::async(std::launch::async, draw, k + 2);
+        if (!enc.addFrame(image, error))
+            return stop(true);
+        if (progress && !progress(k + 1, total)) {
             if (error)
                 *error = QObject::tr("video: cancelled.");
-            return false;
+            return stop(true);
         }
     }
     if (!enc.finish(error))
