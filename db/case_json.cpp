@@ -462,6 +462,18 @@ QJsonObject caseToJson(const SimulationCase& c) {
     return root;
 }
 
+QJsonObject catenaryToJson(const Catenary& cat) {
+    SimulationCase c;
+    c.catenaries = {cat};
+    return caseToJson(c)["catenaries"].toArray()[0].toObject();
+}
+
+QJsonObject pantographTypeToJson(const PantographType& p) {
+    SimulationCase c;
+    c.train = {TrainPantograph{p, 0.0}};
+    return caseToJson(c)["pantograph_types"].toArray()[0].toObject();
+}
+
 bool writeCaseFile(const SimulationCase& c, const QString& path, QString* error) {
     QFile file(path);
     if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {

@@ -23,6 +23,9 @@ CaseReadResult caseFromJson(const QJsonObject& object);
 CaseReadResult readCaseFile(const QString& path);
 
 QJsonObject caseToJson(const SimulationCase& c);
+// Canonical JSON of one component as the case file writes it (used to compare components).
+QJsonObject catenaryToJson(const Catenary& c);
+QJsonObject pantographTypeToJson(const PantographType& p);
 bool writeCaseFile(const SimulationCase& c, const QString& path, QString* error);
 
 // Resolves a case name or path: an existing file path, or the name of a bundled case

@@ -25,7 +25,7 @@ if(NOT CATENARIA_CORE_ONLY)
   target_link_libraries(db_tests PRIVATE catenaria_db Catch2::Catch2WithMain)
   target_compile_definitions(db_tests PRIVATE
     CATENARIA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  catch_discover_tests(db_tests PROPERTIES LABELS db)
+  catch_discover_tests(db_tests PROPERTIES LABELS db ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg")
 
   file(GLOB UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
   add_executable(ui_tests ${UI_TESTS})
@@ -41,7 +41,8 @@ if(NOT CATENARIA_CORE_ONLY)
                    -DCLI=$<TARGET_FILE:catenaria-cli>
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/app_cli
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.cmake)
-  set_tests_properties(app_cli PROPERTIES LABELS app ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=")
+  set_tests_properties(app_cli PROPERTIES LABELS app
+                       ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/app_cli/xdg")
 endif()
 
 # The check above must be able to fail: on a fixture that includes a Qt header it does.

@@ -8,6 +8,8 @@
 
 namespace catenaria::cli {
 
-SimulationCase loadCase(const std::string& nameOrPath);
+// nameOrPath: a JSON case file, or a case name looked up in the catalogue at dbPath (empty:
+// the user's catalogue) and then among the bundled cases.
+SimulationCase loadCase(const std::string& nameOrPath, const std::string& dbPath = "");
 
 }  // namespace catenaria::cli

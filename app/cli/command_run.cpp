@@ -10,6 +10,7 @@
 #include "cli/case_loading.hpp"
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
+#include "db/catalogue.hpp"
 #include "db/result_export.hpp"
 #include "dynamics/simulation.hpp"
 #include "model/validation.hpp"
@@ -48,7 +49,7 @@ int commandRun(int argc, char** argv) {
         if (!(video.animation.exaggeration >= 1.0))
             throw InputError("--exaggeration: must be at least 1.");
     }
-    SimulationCase c = loadCase(a.option("--case"));
+    SimulationCase c = loadCase(a.option("--case"), a.option("--db"));
     // The video shows one frame per snapshot: store them at its frame rate.
     if (a.flag("--video"))
         c.solver.snapshotRate = video.fps;
@@ -65,6 +66,12 @@ int commandRun(int argc, char** argv) {
     if (tty)
         std::fprintf(stderr, "\n");
     QString error;
+    // A case of a catalogue given with --db keeps its result there.
+    if (a.has("--db")) {
+        auto catalogue = db::Catalogue::open(QString::fromStdString(a.option("--db")), &error);
+        if (!catalogue || !catalogue->saveResult(QString::fromStdString(c.name), c, r, &error))
+            throw RunError(error.toStdString());
+    }
     if (!db::writeRunOutputs(c, r, out, &error))
         throw RunError(error.toStdString());
     const QStringList diagrams = ui::exportDiagrams(c, r, out, 1400, 700, &error);

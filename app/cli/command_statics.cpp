@@ -19,7 +19,7 @@ int commandStatics(int argc, char** argv) {
         throw UsageError("statics needs --case <name|file.json>");
     if (!a.positional.empty())
         throw UsageError("unexpected argument " + a.positional.front());
-    const SimulationCase c = loadCase(a.option("--case"));
+    const SimulationCase c = loadCase(a.option("--case"), a.option("--db"));
     const auto st = statics::solveLineStatics(c);
     const auto& cs = st.catenaries.front();
     const int spans = static_cast<int>(c.catenaries.front().spans.size());

@@ -8,5 +8,6 @@ int commandStatics(int argc, char** argv);
 int commandValidate(int argc, char** argv);
 int commandRun(int argc, char** argv);
 int commandBench(int argc, char** argv);
+int commandCatalogue(int argc, char** argv);
 
 }  // namespace catenaria::cli

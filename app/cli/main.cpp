@@ -29,7 +29,9 @@ const char* kUsage =
     "           real-time factor of the EN 50318 reference run per integrator; --indica: the\n"
     "           paper's test battery (Table 2) and the cost against spans and pantographs\n"
     "  linkage  <file.json | --example> [--height h] [--json]    (not built yet)\n"
-    "  catalogue init|list|report|export|import --db FILE        (not built yet)\n"
+    "  catalogue init --db FILE | list --table T [--json] | report [--table T] [--out DIR]\n"
+    "           | export --case NAME --out FILE.json | import FILE.json   [--db FILE]\n"
+    "           the SQLite catalogue (default: the user's, created on first use)\n"
     "\n"
     "Options:\n"
     "  --help       this text\n"
@@ -50,7 +52,7 @@ int main(int argc, char** argv) {
     // `run` renders diagrams (and the report and video): it needs a QApplication, on Qt's
     // offscreen platform when no display is available. Everything else uses QCoreApplication.
     std::unique_ptr<QCoreApplication> app;
-    if (cmd == "run") {
+    if (cmd == "run" || cmd == "catalogue") {
         if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") &&
             qEnvironmentVariableIsEmpty("DISPLAY") &&
             qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
@@ -59,6 +61,8 @@ int main(int argc, char** argv) {
     } else {
         app = std::make_unique<QCoreApplication>(argc, argv);
     }
+    QCoreApplication::setOrganizationName("Catenaria");
+    QCoreApplication::setApplicationName("Catenaria");  // shares the GUI's user catalogue
     if (argc < 2)
         return usageError("no subcommand given");
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
@@ -78,6 +82,8 @@ int main(int argc, char** argv) {
             return commandRun(argc, argv);
         if (cmd == "bench")
             return commandBench(argc, argv);
+        if (cmd == "catalogue")
+            return commandCatalogue(argc, argv);
         if (cmd == "linkage" || cmd == "catalogue") {
             std::fprintf(stderr, "catenaria-cli: %s is not built yet in this version.\n",
                          cmd.c_str());

@@ -5,8 +5,8 @@
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
-    QApplication::setApplicationName("Catenaria");
     QApplication::setOrganizationName("Catenaria");
+    QApplication::setApplicationName("Catenaria");
     catenaria::ui::MainWindow w;
     w.show();
     return QApplication::exec();

@@ -131,6 +131,7 @@ SimulationCase overlapCase(int spans, int overlapSpans, double rise, int pantogr
     in.spans[0].start.contactHeight = h0 + rise;  // descends over its first span
     PantographType p = en50318Pantograph();
     p.contactElements = {ContactElement{}, ContactElement{}};
+    p.name += ", two contact elements";
     for (int i = 0; i < pantographs; ++i)
         c.train.push_back(TrainPantograph{p, spacing * i});
     const double lineEnd = in.startX + 60.0 * spans;
@@ -169,7 +170,8 @@ SimulationCase indicaCase(int test, int pantographs) {
     c.name = "indica-test" + std::to_string(test) + "-p" + std::to_string(pantographs);
     c.description = "INDICA test battery, Table 1 test " + std::to_string(test) + ", " +
                     std::to_string(pantographs) + " pantograph(s).";
-    c.catenaries = {evenCatenary(r.nv, r.np, r.lv, "INDICA battery catenary")};
+    const std::string catName = "INDICA test " + std::to_string(test) + " catenary";
+    c.catenaries = {evenCatenary(r.nv, r.np, r.lv, catName.c_str())};
     for (int p = 0; p < pantographs; ++p)
         c.train.push_back(TrainPantograph{en50318Pantograph(), 20.0 * p});
     const double length = r.nv * r.lv;

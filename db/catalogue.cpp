@@ -1,0 +1,847 @@
+#include "db/catalogue.hpp"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QSqlRecord>
+#include <QStandardPaths>
+#include <QUuid>
+
+#include "catenaria/version.hpp"
+#include "db/case_json.hpp"
+#include "db/result_export.hpp"
+#include "model/validation.hpp"
+
+namespace catenaria::db {
+namespace {
+
+// Thrown inside a transaction; caught at the public entry point, which rolls back.
+struct DbError {
+    QString message;
+};
+
+QString readResource(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+}
+
+// Splits a script on ';' at line ends (the schema has no triggers or string literals with ';').
+QStringList statements(const QString& sql) {
+    QStringList out;
+    QString current;
+    for (const QString& line : sql.split('\n')) {
+        const QString t = line.trimmed();
+        if (t.startsWith("--") || t.isEmpty())
+            continue;
+        current += line + '\n';
+        if (t.endsWith(';')) {
+            out << current.trimmed();
+            current.clear();
+        }
+    }
+    if (!current.trimmed().isEmpty())
+        out << current.trimmed();
+    return out;
+}
+
+QSqlQuery exec(QSqlDatabase& db, const QString& sql, const QVariantList& args = {}) {
+    QSqlQuery q(db);
+    if (!q.prepare(sql))
+        throw DbError{q.lastError().text()};
+    for (const QVariant& a : args)
+        q.addBindValue(a);
+    if (!q.exec())
+        throw DbError{q.lastError().text()};
+    return q;
+}
+
+QVariant scalar(QSqlDatabase& db, const QString& sql, const QVariantList& args = {}) {
+    QSqlQuery q = exec(db, sql, args);
+    return q.next() ? q.value(0) : QVariant();
+}
+
+QString qs(const std::string& s) {
+    return QString::fromStdString(s);
+}
+
+// A transaction that rolls back unless committed.
+class Transaction {
+  public:
+    explicit Transaction(QSqlDatabase& db) : m_db(db) {
+        if (!m_db.transaction())
+            throw DbError{m_db.lastError().text()};
+    }
+    ~Transaction() {
+        if (!m_done)
+            m_db.rollback();
+    }
+    void commit() {
+        if (!m_db.commit())
+            throw DbError{m_db.lastError().text()};
+        m_done = true;
+    }
+
+  private:
+    QSqlDatabase& m_db;
+    bool m_done = false;
+};
+
+// "Component X exists with other values" unless equal.
+void requireSame(bool same, const QString& what, const QString& name) {
+    if (!same)
+        throw DbError{
+            QObject::tr("%1 \"%2\" is already in the catalogue with other values; give the "
+                        "new one another name.")
+                .arg(what, name)};
+}
+
+qint64 ensureWire(QSqlDatabase& db, const WireType& w) {
+    QSqlQuery q =
+        exec(db, "SELECT id, linear_mass_kg_per_m, EA_N, EI_Nm2 FROM wire_types WHERE name = ?",
+             {qs(w.name)});
+    if (q.next()) {
+        requireSame(q.value(1).toDouble() == w.linearMass && q.value(2).toDouble() == w.ea &&
+                        q.value(3).toDouble() == w.ei,
+                    QObject::tr("Wire type"), qs(w.name));
+        return q.value(0).toLongLong();
+    }
+    return exec(db,
+                "INSERT INTO wire_types (name, linear_mass_kg_per_m, EA_N, EI_Nm2) VALUES (?, ?, "
+                "?, ?)",
+                {qs(w.name), w.linearMass, w.ea, w.ei})
+        .lastInsertId()
+        .toLongLong();
+}
+
+qint64 ensureDropper(QSqlDatabase& db, const DropperType& d) {
+    QSqlQuery q =
+        exec(db,
+             "SELECT id, stiffness_N_per_m, EA_N, linear_mass_kg_per_m, clamp_mass_contact_kg, "
+             "clamp_mass_messenger_kg FROM dropper_types WHERE name = ?",
+             {qs(d.name)});
+    if (q.next()) {
+        requireSame(q.value(1).toDouble() == d.stiffness && q.value(2).toDouble() == d.ea &&
+                        q.value(3).toDouble() == d.linearMass &&
+                        q.value(4).toDouble() == d.clampMassContact &&
+                        q.value(5).toDouble() == d.clampMassMessenger,
+                    QObject::tr("Dropper type"), qs(d.name));
+        return q.value(0).toLongLong();
+    }
+    return exec(db,
+                "INSERT INTO dropper_types (name, stiffness_N_per_m, EA_N, linear_mass_kg_per_m, "
+                "clamp_mass_contact_kg, clamp_mass_messenger_kg) VALUES (?, ?, ?, ?, ?, ?)",
+                {qs(d.name), d.stiffness, d.ea, d.linearMass, d.clampMassContact,
+                 d.clampMassMessenger})
+        .lastInsertId()
+        .toLongLong();
+}
+
+// Complements are found by their values (the name is derived from them).
+qint64 ensureComplement(QSqlDatabase& db, const QString& kind, double mass, double stiffness,
+                        bool fixed) {
+    const QString name = kind == "messenger_support"
+                             ? (fixed ? QObject::tr("messenger support, fixed")
+                                      : QObject::tr("messenger support %1 N/m").arg(stiffness))
+                             : QObject::tr("steady arm %1 kg, %2 N/m").arg(mass).arg(stiffness);
+    QSqlQuery q = exec(
+        db, "SELECT id, kind, mass_kg, stiffness_N_per_m, fixed FROM complements WHERE name = ?",
+        {name});
+    if (q.next()) {
+        requireSame(q.value(1).toString() == kind && q.value(2).toDouble() == mass &&
+                        q.value(3).toDouble() == stiffness && q.value(4).toBool() == fixed,
+                    QObject::tr("Complement"), name);
+        return q.value(0).toLongLong();
+    }
+    return exec(db,
+                "INSERT INTO complements (name, kind, mass_kg, stiffness_N_per_m, fixed) VALUES "
+                "(?, ?, ?, ?, ?)",
+                {name, kind, mass, stiffness, fixed ? 1 : 0})
+        .lastInsertId()
+        .toLongLong();
+}
+
+PantographType readPantograph(QSqlDatabase& db, qint64 id);
+Catenary readCatenary(QSqlDatabase& db, qint64 id);
+
+qint64 ensurePantograph(QSqlDatabase& db, const PantographType& p) {
+    QSqlQuery q = exec(db, "SELECT id FROM pantographs WHERE name = ?", {qs(p.name)});
+    if (q.next()) {
+        const qint64 id = q.value(0).toLongLong();
+        requireSame(pantographTypeToJson(readPantograph(db, id)) == pantographTypeToJson(p),
+                    QObject::tr("Pantograph"), qs(p.name));
+        return id;
+    }
+    const qint64 id =
+        exec(db,
+             "INSERT INTO pantographs (name, static_force_N, aero_coefficient_Ns2_per_m2, "
+             "aero_mass, contact_zone_m) VALUES (?, ?, ?, ?, ?)",
+             {qs(p.name), p.staticForce, p.aeroCoefficient, p.aeroMass, p.contactZoneLength})
+            .lastInsertId()
+            .toLongLong();
+    for (std::size_t i = 0; i < p.masses.size(); ++i)
+        exec(db,
+             "INSERT INTO pantograph_masses (pantograph_id, position, mass_kg, stiffness_N_per_m, "
+             "damping_Ns_per_m) VALUES (?, ?, ?, ?, ?)",
+             {id, static_cast<int>(i), p.masses[i], p.stiffness.at(i), p.damping.at(i)});
+    for (std::size_t i = 0; i < p.contactElements.size(); ++i)
+        exec(db,
+             "INSERT INTO pantograph_contacts (pantograph_id, position, stiffness_N_per_m) VALUES "
+             "(?, ?, ?)",
+             {id, static_cast<int>(i), p.contactElements[i].stiffness});
+    return id;
+}
+
+void insertSupport(QSqlDatabase& db, qint64 cat, int position, const Support& s) {
+    QVariant arm;
+    if (s.steadyArm.mass != 0.0 || s.steadyArm.stiffness != 0.0)
+        arm = ensureComplement(db, "steady_arm", s.steadyArm.mass, s.steadyArm.stiffness, false);
+    const qint64 ms = ensureComplement(
+        db, "messenger_support", 0.0, s.messengerSupport.fixed ? 0.0 : s.messengerSupport.stiffness,
+        s.messengerSupport.fixed);
+    exec(db,
+         "INSERT INTO supports (catenary_id, position, contact_height_m, encumbrance_m, "
+         "steady_arm_id, "
+         "messenger_support_id) VALUES (?, ?, ?, ?, ?, ?)",
+         {cat, position, s.contactHeight, s.encumbrance, arm, ms});
+}
+
+qint64 ensureCatenary(QSqlDatabase& db, const Catenary& c) {
+    QSqlQuery q = exec(db, "SELECT id FROM catenaries WHERE name = ?", {qs(c.name)});
+    if (q.next()) {
+        const qint64 id = q.value(0).toLongLong();
+        requireSame(catenaryToJson(readCatenary(db, id)) == catenaryToJson(c),
+                    QObject::tr("Catenary"), qs(c.name));
+        return id;
+    }
+    const qint64 cw = ensureWire(db, c.contactWire.type), mw = ensureWire(db, c.messengerWire.type);
+    const qint64 id =
+        exec(db,
+             "INSERT INTO catenaries (name, contact_wire_id, contact_tension_N, messenger_wire_id, "
+             "messenger_tension_N, rayleigh_alpha_per_s, rayleigh_beta_s, start_x_m, ends, "
+             "anchor_distance_m, "
+             "anchor_contact_rise_m, anchor_messenger_rise_m) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, "
+             "?, ?, ?)",
+             {qs(c.name), cw, c.contactWire.tension, mw, c.messengerWire.tension, c.rayleighAlpha,
+              c.rayleighBeta, c.startX, c.ends == LineEnd::Anchor ? "anchor" : "fixed",
+              c.anchorDistance, c.anchorContactRise, c.anchorMessengerRise})
+            .lastInsertId()
+            .toLongLong();
+    for (std::size_t s = 0; s < c.spans.size(); ++s) {
+        const Span& span = c.spans[s];
+        exec(db,
+             "INSERT INTO spans (catenary_id, position, length_m, presag_m) VALUES (?, ?, ?, ?)",
+             {id, static_cast<int>(s), span.length, span.presag});
+        insertSupport(db, id, static_cast<int>(s), span.start);
+        for (std::size_t d = 0; d < span.droppers.size(); ++d)
+            exec(db,
+                 "INSERT INTO droppers (catenary_id, span_position, position, x_m, "
+                 "dropper_type_id) VALUES "
+                 "(?, ?, ?, ?, ?)",
+                 {id, static_cast<int>(s), static_cast<int>(d), span.droppers[d].position,
+                  ensureDropper(db, span.droppers[d].type)});
+    }
+    insertSupport(db, id, static_cast<int>(c.spans.size()), c.lastSupport);
+    return id;
+}
+
+WireType readWire(QSqlDatabase& db, qint64 id) {
+    QSqlQuery q = exec(
+        db, "SELECT name, linear_mass_kg_per_m, EA_N, EI_Nm2 FROM wire_types WHERE id = ?", {id});
+    if (!q.next())
+        throw DbError{QObject::tr("wire type %1 is missing").arg(id)};
+    return {q.value(0).toString().toStdString(), q.value(1).toDouble(), q.value(2).toDouble(),
+            q.value(3).toDouble()};
+}
+
+PantographType readPantograph(QSqlDatabase& db, qint64 id) {
+    QSqlQuery q = exec(
+        db,
+        "SELECT name, static_force_N, aero_coefficient_Ns2_per_m2, aero_mass, contact_zone_m FROM "
+        "pantographs WHERE id = ?",
+        {id});
+    if (!q.next())
+        throw DbError{QObject::tr("pantograph %1 is missing").arg(id)};
+    PantographType p;
+    p.name = q.value(0).toString().toStdString();
+    p.staticForce = q.value(1).toDouble();
+    p.aeroCoefficient = q.value(2).toDouble();
+    p.aeroMass = q.value(3).toInt();
+    p.contactZoneLength = q.value(4).toDouble();
+    QSqlQuery m =
+        exec(db,
+             "SELECT mass_kg, stiffness_N_per_m, damping_Ns_per_m FROM pantograph_masses WHERE "
+             "pantograph_id = ? ORDER BY position",
+             {id});
+    while (m.next()) {
+        p.masses.push_back(m.value(0).toDouble());
+        p.stiffness.push_back(m.value(1).toDouble());
+        p.damping.push_back(m.value(2).toDouble());
+    }
+    p.contactElements.clear();
+    QSqlQuery ce = exec(db,
+                        "SELECT stiffness_N_per_m FROM pantograph_contacts WHERE pantograph_id = ? "
+                        "ORDER BY position",
+                        {id});
+    while (ce.next())
+        p.contactElements.push_back({ce.value(0).toDouble()});
+    return p;
+}
+
+Support readSupport(QSqlDatabase& db, qint64 cat, int position) {
+    QSqlQuery q =
+        exec(db,
+             "SELECT s.contact_height_m, s.encumbrance_m, a.mass_kg, a.stiffness_N_per_m, "
+             "m.stiffness_N_per_m, "
+             "m.fixed FROM supports s LEFT JOIN complements a ON a.id = s.steady_arm_id JOIN "
+             "complements m "
+             "ON m.id = s.messenger_support_id WHERE s.catenary_id = ? AND s.position = ?",
+             {cat, position});
+    if (!q.next())
+        throw DbError{
+            QObject::tr("support %1 of catenary %2 is missing").arg(position + 1).arg(cat)};
+    Support s;
+    s.contactHeight = q.value(0).toDouble();
+    s.encumbrance = q.value(1).toDouble();
+    s.steadyArm.mass = q.value(2).toDouble();
+    s.steadyArm.stiffness = q.value(3).toDouble();
+    s.messengerSupport.stiffness = q.value(4).toDouble();
+    s.messengerSupport.fixed = q.value(5).toBool();
+    return s;
+}
+
+Catenary readCatenary(QSqlDatabase& db, qint64 id) {
+    QSqlQuery q = exec(
+        db,
+        "SELECT name, contact_wire_id, contact_tension_N, messenger_wire_id, messenger_tension_N, "
+        "rayleigh_alpha_per_s, rayleigh_beta_s, start_x_m, ends, anchor_distance_m, "
+        "anchor_contact_rise_m, anchor_messenger_rise_m FROM catenaries WHERE id = ?",
+        {id});
+    if (!q.next())
+        throw DbError{QObject::tr("catenary %1 is missing").arg(id)};
+    Catenary c;
+    c.name = q.value(0).toString().toStdString();
+    c.contactWire = {readWire(db, q.value(1).toLongLong()), q.value(2).toDouble()};
+    c.messengerWire = {readWire(db, q.value(3).toLongLong()), q.value(4).toDouble()};
+    c.rayleighAlpha = q.value(5).toDouble();
+    c.rayleighBeta = q.value(6).toDouble();
+    c.startX = q.value(7).toDouble();
+    c.ends = q.value(8).toString() == "anchor" ? LineEnd::Anchor : LineEnd::Fixed;
+    c.anchorDistance = q.value(9).toDouble();
+    c.anchorContactRise = q.value(10).toDouble();
+    c.anchorMessengerRise = q.value(11).toDouble();
+    QSqlQuery s = exec(
+        db,
+        "SELECT position, length_m, presag_m FROM spans WHERE catenary_id = ? ORDER BY position",
+        {id});
+    while (s.next()) {
+        Span span;
+        span.length = s.value(1).toDouble();
+        span.presag = s.value(2).toDouble();
+        span.start = readSupport(db, id, s.value(0).toInt());
+        QSqlQuery d = exec(
+            db,
+            "SELECT d.x_m, t.name, t.stiffness_N_per_m, t.EA_N, t.linear_mass_kg_per_m, "
+            "t.clamp_mass_contact_kg, t.clamp_mass_messenger_kg FROM droppers d JOIN dropper_types "
+            "t ON "
+            "t.id = d.dropper_type_id WHERE d.catenary_id = ? AND d.span_position = ? ORDER BY "
+            "d.position",
+            {id, s.value(0)});
+        while (d.next())
+            span.droppers.push_back(
+                {d.value(0).toDouble(),
+                 DropperType{d.value(1).toString().toStdString(), d.value(2).toDouble(),
+                             d.value(3).toDouble(), d.value(4).toDouble(), d.value(5).toDouble(),
+                             d.value(6).toDouble()}});
+        c.spans.push_back(span);
+    }
+    c.lastSupport = readSupport(db, id, static_cast<int>(c.spans.size()));
+    return c;
+}
+
+QString jsonText(const QJsonArray& a) {
+    return QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Compact));
+}
+QJsonArray jsonArray(const QString& s) {
+    return QJsonDocument::fromJson(s.toUtf8()).array();
+}
+
+bool fail(QString* error, const QString& message) {
+    if (error)
+        *error = message;
+    return false;
+}
+
+}  // namespace
+
+QString Catalogue::defaultPath() {
+    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    return QDir(dir.isEmpty() ? QDir::homePath() + "/.catenaria" : dir)
+        .filePath("catalogue.sqlite");
+}
+
+std::unique_ptr<Catalogue> Catalogue::open(const QString& path, QString* error, bool seed) {
+    std::unique_ptr<Catalogue> c(new Catalogue);
+    c->m_path = path;
+    const bool fresh = !QFileInfo::exists(path);
+    if (fresh)
+        QDir().mkpath(QFileInfo(path).absolutePath());
+    c->m_connection = "catalogue-" + QUuid::createUuid().toString(QUuid::WithoutBraces);
+    c->m_db = QSqlDatabase::addDatabase("QSQLITE", c->m_connection);
+    c->m_db.setDatabaseName(path);
+    if (!c->m_db.open()) {
+        if (error)
+            *error =
+                QObject::tr("%1: cannot be opened (%2).").arg(path, c->m_db.lastError().text());
+        return nullptr;
+    }
+    try {
+        // A file that is not SQLite fails on its first read.
+        QSqlQuery probe(c->m_db);
+        if (!probe.exec("PRAGMA application_id"))
+            throw DbError{QObject::tr("%1: is not a Catenaria catalogue (not an SQLite database).")
+                              .arg(path)};
+        probe.next();
+        const int app = probe.value(0).toInt();
+        probe.finish();  // no statement may stay open when the journal mode changes
+        const int version = scalar(c->m_db, "PRAGMA user_version").toInt();
+        const int tables = scalar(c->m_db, "SELECT count(*) FROM sqlite_master").toInt();
+        exec(c->m_db, "PRAGMA foreign_keys = ON");
+        if (fresh || (tables == 0 && app == 0)) {
+            exec(c->m_db, "PRAGMA journal_mode = WAL");
+            QString e;
+            if (!c->runScript(readResource(":/catalogue/schema.sql"), &e))
+                throw DbError{e};
+            exec(c->m_db, QString("PRAGMA application_id = %1").arg(kApplicationId));
+            exec(c->m_db, QString("PRAGMA user_version = %1").arg(kSchemaVersion));
+            if (seed && !seedCatalogue(*c, &e))
+                throw DbError{e};
+            return c;
+        }
+        if (app != kApplicationId)
+            throw DbError{
+                QObject::tr(
+                    "%1: is not a Catenaria catalogue (an SQLite database of another program).")
+                    .arg(path)};
+        if (version > kSchemaVersion)
+            throw DbError{QObject::tr("%1: was written by a newer Catenaria (catalogue schema %2; "
+                                      "this version reads up "
+                                      "to %3). Update Catenaria to open it.")
+                              .arg(path)
+                              .arg(version)
+                              .arg(kSchemaVersion)};
+        exec(c->m_db, "PRAGMA journal_mode = WAL");
+        QString e;
+        if (!c->integrityCheck(&e))
+            throw DbError{e};
+        if (version < kSchemaVersion && !c->migrate(version, &e))
+            throw DbError{e};
+    } catch (const DbError& e) {
+        if (error)
+            *error = e.message;
+        return nullptr;
+    }
+    return c;
+}
+
+Catalogue::~Catalogue() {
+    m_db.close();
+    m_db = QSqlDatabase();
+    QSqlDatabase::removeDatabase(m_connection);
+}
+
+int Catalogue::schemaVersion() const {
+    QSqlQuery q(m_db);
+    q.exec("PRAGMA user_version");
+    return q.next() ? q.value(0).toInt() : 0;
+}
+
+bool Catalogue::runScript(const QString& sql, QString* error) {
+    if (sql.isEmpty())
+        return fail(error, QObject::tr("catalogue: the schema is missing from the program."));
+    try {
+        Transaction t(m_db);
+        for (const QString& s : statements(sql))
+            exec(m_db, s);
+        t.commit();
+    } catch (const DbError& e) {
+        return fail(error,
+                    QObject::tr("catalogue: the schema could not be created (%1).").arg(e.message));
+    }
+    return true;
+}
+
+bool Catalogue::migrate(int from, QString* error) {
+    // One script per version step: db/migrations/00N_*.sql takes N−1 to N.
+    static const char* kSteps[] = {nullptr, nullptr, ":/catalogue/migrations/002_linkages.sql"};
+    try {
+        Transaction t(m_db);
+        for (int v = from + 1; v <= kSchemaVersion; ++v) {
+            const QString sql = readResource(kSteps[v]);
+            if (sql.isEmpty())
+                throw DbError{QObject::tr("migration to schema %1 is missing").arg(v)};
+            for (const QString& s : statements(sql))
+                exec(m_db, s);
+            exec(m_db, QString("PRAGMA user_version = %1").arg(v));
+        }
+        t.commit();
+    } catch (const DbError& e) {
+        return fail(
+            error, QObject::tr("%1: cannot be upgraded from schema %2 (%3); the file is unchanged.")
+                       .arg(m_path)
+                       .arg(from)
+                       .arg(e.message));
+    }
+    return true;
+}
+
+bool Catalogue::integrityCheck(QString* error) {
+    QSqlQuery q(m_db);
+    if (!q.exec("PRAGMA integrity_check") || !q.next())
+        return fail(error, QObject::tr("%1: is damaged (%2).").arg(m_path, q.lastError().text()));
+    const QString r = q.value(0).toString();
+    if (r != "ok")
+        return fail(error, QObject::tr("%1: is damaged (%2).").arg(m_path, r));
+    QSqlQuery fk(m_db);
+    if (fk.exec("PRAGMA foreign_key_check") && fk.next())
+        return fail(error, QObject::tr("%1: is damaged (a row of %2 refers to a missing row).")
+                               .arg(m_path, fk.value(0).toString()));
+    return true;
+}
+
+QStringList Catalogue::listableTables() {
+    return {"materials", "wire_types",  "dropper_types", "complements",
+            "linkages",  "pantographs", "catenaries",    "cases"};
+}
+
+std::optional<QList<QVariantMap>> Catalogue::list(const QString& table, QString* error) {
+    if (!listableTables().contains(table)) {
+        fail(error, QObject::tr("--table: \"%1\" is not a catalogue table (%2).")
+                        .arg(table, listableTables().join(", ")));
+        return std::nullopt;
+    }
+    QString sql = "SELECT * FROM " + table + " ORDER BY name";
+    if (table == "cases")
+        sql =
+            "SELECT c.name, c.description, c.speed_kmh, c1.name AS catenary_1, c2.name AS "
+            "catenary_2, "
+            "(SELECT count(*) FROM case_pantographs p WHERE p.case_id = c.id) AS pantographs, "
+            "c.created_at, "
+            "c.modified_at, (SELECT max(created_at) FROM results r WHERE r.case_id = c.id) AS "
+            "last_result "
+            "FROM cases c JOIN catenaries c1 ON c1.id = c.catenary1_id LEFT JOIN catenaries c2 ON "
+            "c2.id = "
+            "c.catenary2_id ORDER BY c.name";
+    if (table == "catenaries")
+        sql =
+            "SELECT c.name, w1.name AS contact_wire, c.contact_tension_N, w2.name AS "
+            "messenger_wire, "
+            "c.messenger_tension_N, (SELECT count(*) FROM spans s WHERE s.catenary_id = c.id) AS "
+            "spans, "
+            "(SELECT count(*) FROM droppers d WHERE d.catenary_id = c.id) AS droppers, "
+            "c.start_x_m, c.provenance "
+            "FROM catenaries c JOIN wire_types w1 ON w1.id = c.contact_wire_id JOIN wire_types w2 "
+            "ON w2.id = "
+            "c.messenger_wire_id ORDER BY c.name";
+    QList<QVariantMap> rows;
+    QSqlQuery q(m_db);
+    if (!q.exec(sql)) {
+        fail(error, q.lastError().text());
+        return std::nullopt;
+    }
+    while (q.next()) {
+        QVariantMap row;
+        const QSqlRecord rec = q.record();
+        for (int i = 0; i < rec.count(); ++i)
+            if (rec.fieldName(i) != "id")
+                row[rec.fieldName(i)] = q.value(i);
+        rows << row;
+    }
+    return rows;
+}
+
+bool Catalogue::saveCase(const SimulationCase& c, QString* error) {
+    const auto problems = validateCase(c);
+    if (!problems.empty())
+        return fail(error, qs(problems.front()));
+    try {
+        Transaction t(m_db);
+        const qint64 c1 = ensureCatenary(m_db, c.catenaries.at(0));
+        const QVariant c2 =
+            c.catenaries.size() > 1 ? QVariant(ensureCatenary(m_db, c.catenaries[1])) : QVariant();
+        QJsonArray up, prov;
+        for (double x : c.evaluation.upliftSupports)
+            up.append(x);
+        for (const auto& tv : c.provenance)
+            prov.append(
+                QJsonObject{{"item", qs(tv.item)}, {"value", qs(tv.value)}, {"tag", qs(tv.tag)}});
+        const auto& s = c.solver;
+        const QVariantList values = {qs(c.description),
+                                     c1,
+                                     c2,
+                                     msToKmh(c.operation.speed),
+                                     c.operation.startX,
+                                     c.operation.endX,
+                                     s.integrator == Integrator::Explicit ? "explicit" : "implicit",
+                                     s.maxElementLength,
+                                     s.timeStep,
+                                     s.contact == ContactMethod::Lagrange ? "lagrange" : "penalty",
+                                     s.contactStiffness,
+                                     s.implicitMass == MassMatrix::Lumped ? "lumped" : "consistent",
+                                     s.hhtAlpha,
+                                     s.outputInterval,
+                                     s.snapshotRate,
+                                     c.evaluation.windowStart,
+                                     c.evaluation.windowEnd,
+                                     c.evaluation.filterCutoff,
+                                     jsonText(up),
+                                     jsonText(prov)};
+        const QVariant existing = scalar(m_db, "SELECT id FROM cases WHERE name = ?", {qs(c.name)});
+        qint64 id;
+        if (existing.isValid()) {
+            id = existing.toLongLong();
+            QVariantList args = values;
+            args << id;
+            exec(
+                m_db,
+                "UPDATE cases SET description = ?, catenary1_id = ?, catenary2_id = ?, speed_kmh = "
+                "?, start_x_m = ?, "
+                "end_x_m = ?, integrator = ?, max_element_length_m = ?, time_step_s = ?, "
+                "contact_method = ?, "
+                "contact_stiffness_N_per_m = ?, implicit_mass = ?, hht_alpha = ?, "
+                "output_interval_s = ?, "
+                "snapshot_rate_hz = ?, window_start_m = ?, window_end_m = ?, filter_cutoff_hz = ?, "
+                "uplift_supports_m = ?, provenance = ?, modified_at = "
+                "strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?",
+                args);
+            exec(m_db, "DELETE FROM case_pantographs WHERE case_id = ?", {id});
+        } else {
+            QVariantList args = {qs(c.name)};
+            args += values;
+            id = exec(m_db,
+                      "INSERT INTO cases (name, description, catenary1_id, catenary2_id, "
+                      "speed_kmh, start_x_m, end_x_m, "
+                      "integrator, max_element_length_m, time_step_s, contact_method, "
+                      "contact_stiffness_N_per_m, "
+                      "implicit_mass, hht_alpha, output_interval_s, snapshot_rate_hz, "
+                      "window_start_m, window_end_m, "
+                      "filter_cutoff_hz, uplift_supports_m, provenance) VALUES (?, ?, ?, ?, ?, ?, "
+                      "?, ?, ?, ?, ?, ?, ?, "
+                      "?, ?, ?, ?, ?, ?, ?, ?)",
+                      args)
+                     .lastInsertId()
+                     .toLongLong();
+        }
+        for (std::size_t i = 0; i < c.train.size(); ++i)
+            exec(m_db,
+                 "INSERT INTO case_pantographs (case_id, position, pantograph_id, offset_m) VALUES "
+                 "(?, ?, ?, ?)",
+                 {id, static_cast<int>(i), ensurePantograph(m_db, c.train[i].type),
+                  c.train[i].offset});
+        t.commit();
+    } catch (const DbError& e) {
+        return fail(error, QObject::tr("case \"%1\" was not saved: %2").arg(qs(c.name), e.message));
+    }
+    return true;
+}
+
+std::optional<SimulationCase> Catalogue::loadCase(const QString& name, QString* error) {
+    try {
+        QSqlQuery q =
+            exec(m_db,
+                 "SELECT id, description, catenary1_id, catenary2_id, speed_kmh, start_x_m, "
+                 "end_x_m, integrator, "
+                 "max_element_length_m, time_step_s, contact_method, contact_stiffness_N_per_m, "
+                 "implicit_mass, "
+                 "hht_alpha, output_interval_s, snapshot_rate_hz, window_start_m, window_end_m, "
+                 "filter_cutoff_hz, uplift_supports_m, provenance FROM cases WHERE name = ?",
+                 {name});
+        if (!q.next()) {
+            fail(error, QObject::tr("--case: there is no case \"%1\" in %2.").arg(name, m_path));
+            return std::nullopt;
+        }
+        SimulationCase c;
+        c.name = name.toStdString();
+        c.description = q.value(1).toString().toStdString();
+        c.catenaries.push_back(readCatenary(m_db, q.value(2).toLongLong()));
+        if (!q.value(3).isNull())
+            c.catenaries.push_back(readCatenary(m_db, q.value(3).toLongLong()));
+        c.operation = {kmhToMs(q.value(4).toDouble()), q.value(5).toDouble(),
+                       q.value(6).toDouble()};
+        auto& s = c.solver;
+        s.integrator =
+            q.value(7).toString() == "explicit" ? Integrator::Explicit : Integrator::Implicit;
+        s.maxElementLength = q.value(8).toDouble();
+        s.timeStep = q.value(9).toDouble();
+        s.contact =
+            q.value(10).toString() == "lagrange" ? ContactMethod::Lagrange : ContactMethod::Penalty;
+        s.contactStiffness = q.value(11).toDouble();
+        s.implicitMass =
+            q.value(12).toString() == "lumped" ? MassMatrix::Lumped : MassMatrix::Consistent;
+        s.hhtAlpha = q.value(13).toDouble();
+        s.outputInterval = q.value(14).toDouble();
+        s.snapshotRate = q.value(15).toDouble();
+        c.evaluation.windowStart = q.value(16).toDouble();
+        c.evaluation.windowEnd = q.value(17).toDouble();
+        c.evaluation.filterCutoff = q.value(18).toDouble();
+        for (const auto& v : jsonArray(q.value(19).toString()))
+            c.evaluation.upliftSupports.push_back(v.toDouble());
+        for (const auto& v : jsonArray(q.value(20).toString())) {
+            const QJsonObject o = v.toObject();
+            c.provenance.push_back({o["item"].toString().toStdString(),
+                                    o["value"].toString().toStdString(),
+                                    o["tag"].toString().toStdString()});
+        }
+        QSqlQuery p = exec(m_db,
+                           "SELECT pantograph_id, offset_m FROM case_pantographs WHERE case_id = ? "
+                           "ORDER BY position",
+                           {q.value(0)});
+        while (p.next())
+            c.train.push_back(
+                {readPantograph(m_db, p.value(0).toLongLong()), p.value(1).toDouble()});
+        return c;
+    } catch (const DbError& e) {
+        fail(error, QObject::tr("case \"%1\" cannot be read: %2").arg(name, e.message));
+        return std::nullopt;
+    }
+}
+
+QStringList Catalogue::caseNames() {
+    QStringList names;
+    QSqlQuery q(m_db);
+    q.exec("SELECT name FROM cases ORDER BY name");
+    while (q.next())
+        names << q.value(0).toString();
+    return names;
+}
+
+bool Catalogue::remove(const QString& table, const QString& name, QString* error) {
+    if (!listableTables().contains(table))
+        return fail(error, QObject::tr("\"%1\" is not a catalogue table.").arg(table));
+    try {
+        Transaction t(m_db);
+        QSqlQuery q(m_db);
+        q.prepare("DELETE FROM " + table + " WHERE name = ?");
+        q.addBindValue(name);
+        if (!q.exec()) {
+            const QString e = q.lastError().text();
+            if (e.contains("FOREIGN KEY", Qt::CaseInsensitive))
+                throw DbError{
+                    QObject::tr(
+                        "%1 \"%2\" is in use (by a catenary, pantograph or case) and cannot be "
+                        "deleted.")
+                        .arg(table, name)};
+            throw DbError{e};
+        }
+        if (q.numRowsAffected() == 0)
+            throw DbError{QObject::tr("there is no \"%1\" in %2.").arg(name, table)};
+        t.commit();
+    } catch (const DbError& e) {
+        return fail(error, e.message);
+    }
+    return true;
+}
+
+bool Catalogue::saveResult(const QString& caseName, const SimulationCase& c,
+                           const dynamics::SimulationResult& r, QString* error) {
+    // Columns of float32: time, then per pantograph position, total raw, total filtered, per
+    // contact.
+    QStringList columns{"time_s"};
+    std::vector<const std::vector<double>*> data{&r.time};
+    for (std::size_t p = 0; p < r.pantographs.size(); ++p) {
+        const auto& ps = r.pantographs[p];
+        const QString k = QString("p%1_").arg(p + 1);
+        columns << k + "x_m" << k + "force_N" << k + "force_filtered_N";
+        data.push_back(&ps.position);
+        data.push_back(&ps.totalForce);
+        data.push_back(&ps.totalFiltered);
+        for (std::size_t j = 0; j < ps.contacts.size(); ++j) {
+            columns << k + QString("c%1_force_N").arg(j + 1);
+            data.push_back(&ps.contacts[j].force);
+        }
+    }
+    QByteArray raw;
+    raw.reserve(static_cast<int>(data.size() * r.time.size() * sizeof(float)));
+    for (const auto* col : data)
+        for (double v : *col) {
+            const float f = static_cast<float>(v);
+            raw.append(reinterpret_cast<const char*>(&f), sizeof f);
+        }
+    QJsonArray cols;
+    for (const auto& n : columns)
+        cols.append(n);
+    const QJsonObject settings{
+        {"columns", cols}, {"rows", static_cast<double>(r.time.size())}, {"case", caseToJson(c)}};
+    try {
+        Transaction t(m_db);
+        const QVariant id = scalar(m_db, "SELECT id FROM cases WHERE name = ?", {caseName});
+        if (!id.isValid())
+            throw DbError{
+                QObject::tr("there is no case \"%1\" to store the result with.").arg(caseName)};
+        exec(m_db,
+             "INSERT INTO results (case_id, solver_version, settings, summary, time_series, "
+             "wall_s) VALUES (?, ?, ?, ?, ?, ?)",
+             {id, QString(kVersionString),
+              QString::fromUtf8(QJsonDocument(settings).toJson(QJsonDocument::Compact)),
+              QString::fromUtf8(QJsonDocument(summaryJson(c, r)).toJson(QJsonDocument::Compact)),
+              qCompress(raw, 6), r.wallSeconds});
+        t.commit();
+    } catch (const DbError& e) {
+        return fail(error, QObject::tr("the result was not stored: %1").arg(e.message));
+    }
+    return true;
+}
+
+std::optional<QJsonObject> Catalogue::lastResult(const QString& caseName, QString* error) {
+    try {
+        QSqlQuery q = exec(m_db,
+                           "SELECT r.summary FROM results r JOIN cases c ON c.id = r.case_id WHERE "
+                           "c.name = ? ORDER BY "
+                           "r.id DESC LIMIT 1",
+                           {caseName});
+        if (!q.next()) {
+            fail(error, QObject::tr("case \"%1\" has no stored result.").arg(caseName));
+            return std::nullopt;
+        }
+        return QJsonDocument::fromJson(q.value(0).toString().toUtf8()).object();
+    } catch (const DbError& e) {
+        fail(error, e.message);
+        return std::nullopt;
+    }
+}
+
+std::optional<QMap<QString, QVector<float>>> Catalogue::lastTimeSeries(const QString& caseName,
+                                                                       QString* error) {
+    try {
+        QSqlQuery q = exec(m_db,
+                           "SELECT r.settings, r.time_series FROM results r JOIN cases c ON c.id = "
+                           "r.case_id WHERE "
+                           "c.name = ? ORDER BY r.id DESC LIMIT 1",
+                           {caseName});
+        if (!q.next()) {
+            fail(error, QObject::tr("case \"%1\" has no stored result.").arg(caseName));
+            return std::nullopt;
+        }
+        const QJsonObject s = QJsonDocument::fromJson(q.value(0).toString().toUtf8()).object();
+        const QByteArray raw = qUncompress(q.value(1).toByteArray());
+        const int rows = s["rows"].toInt();
+        const QJsonArray cols = s["columns"].toArray();
+        if (raw.size() !=
+            static_cast<qsizetype>(rows) * cols.size() * static_cast<qsizetype>(sizeof(float)))
+            throw DbError{
+                QObject::tr("the stored time series of \"%1\" is damaged.").arg(caseName)};
+        QMap<QString, QVector<float>> out;
+        const float* f = reinterpret_cast<const float*>(raw.constData());
+        for (int c = 0; c < cols.size(); ++c)
+            out[cols[c].toString()] = QVector<float>(f + c * rows, f + (c + 1) * rows);
+        return out;
+    } catch (const DbError& e) {
+        fail(error, e.message);
+        return std::nullopt;
+    }
+}
+
+}  // namespace catenaria::db

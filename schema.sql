@@ -1,0 +1,193 @@
+-- Catenaria catalogue, schema version 2 (PRAGMA user_version = 2, application_id 0x43415445).
+-- The one definition of the tables: db/ creates new catalogues from this file and upgrades
+-- older ones with db/migrations/. SI units in every column name. Components in use by another
+-- row are protected (ON DELETE RESTRICT); a case's own rows go with it (ON DELETE CASCADE).
+
+CREATE TABLE materials (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
+  density_kg_per_m3 REAL CHECK (density_kg_per_m3 IS NULL OR density_kg_per_m3 > 0),
+  youngs_modulus_Pa REAL CHECK (youngs_modulus_Pa IS NULL OR youngs_modulus_Pa > 0),
+  provenance TEXT NOT NULL DEFAULT '',
+  notes TEXT NOT NULL DEFAULT ''
+);
+
+CREATE TABLE wire_types (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
+  material_id INTEGER REFERENCES materials(id) ON DELETE RESTRICT,
+  section_mm2 REAL CHECK (section_mm2 IS NULL OR section_mm2 > 0),
+  linear_mass_kg_per_m REAL NOT NULL CHECK (linear_mass_kg_per_m > 0 AND linear_mass_kg_per_m < 20),
+  EA_N REAL NOT NULL DEFAULT 0 CHECK (EA_N >= 0),
+  EI_Nm2 REAL NOT NULL CHECK (EI_Nm2 >= 0 AND EI_Nm2 < 1e5),
+  provenance TEXT NOT NULL DEFAULT '',
+  notes TEXT NOT NULL DEFAULT ''
+);
+
+CREATE TABLE dropper_types (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
+  material_id INTEGER REFERENCES materials(id) ON DELETE RESTRICT,
+  stiffness_N_per_m REAL NOT NULL DEFAULT 0 CHECK (stiffness_N_per_m >= 0),
+  EA_N REAL NOT NULL DEFAULT 0 CHECK (EA_N >= 0),
+  linear_mass_kg_per_m REAL NOT NULL CHECK (linear_mass_kg_per_m >= 0 AND linear_mass_kg_per_m < 5),
+  clamp_mass_contact_kg REAL NOT NULL CHECK (clamp_mass_contact_kg >= 0 AND clamp_mass_contact_kg < 10),
+  clamp_mass_messenger_kg REAL NOT NULL CHECK (clamp_mass_messenger_kg >= 0 AND clamp_mass_messenger_kg < 10),
+  provenance TEXT NOT NULL DEFAULT '',
+  notes TEXT NOT NULL DEFAULT '',
+  CHECK (stiffness_N_per_m > 0 OR EA_N > 0)
+);
+
+-- Clamps, steady arms, registration arms, messenger supports, anchors.
+CREATE TABLE complements (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
+  kind TEXT NOT NULL CHECK (kind IN ('clamp', 'steady_arm', 'registration_arm', 'messenger_support', 'anchor')),
+  mass_kg REAL NOT NULL DEFAULT 0 CHECK (mass_kg >= 0 AND mass_kg < 100),
+  stiffness_N_per_m REAL NOT NULL DEFAULT 0 CHECK (stiffness_N_per_m >= 0),
+  fixed INTEGER NOT NULL DEFAULT 0 CHECK (fixed IN (0, 1)),
+  provenance TEXT NOT NULL DEFAULT '',
+  notes TEXT NOT NULL DEFAULT ''
+);
+
+-- Four-bar pantograph frames (paper section 3); schema version 2.
+CREATE TABLE linkages (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
+  definition TEXT NOT NULL,  -- JSON: a, b, c, d, phi, points and inertias (docs/linkage.md)
+  provenance TEXT NOT NULL DEFAULT '',
+  notes TEXT NOT NULL DEFAULT ''
+);
+
+CREATE TABLE pantographs (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
+  static_force_N REAL NOT NULL CHECK (static_force_N > 0 AND static_force_N < 1000),
+  aero_coefficient_Ns2_per_m2 REAL NOT NULL DEFAULT 0,
+  aero_mass INTEGER NOT NULL DEFAULT 0 CHECK (aero_mass >= 0),
+  contact_zone_m REAL NOT NULL DEFAULT 0 CHECK (contact_zone_m >= 0 AND contact_zone_m <= 2),
+  linkage_id INTEGER REFERENCES linkages(id) ON DELETE RESTRICT,
+  linkage_height_m REAL,
+  provenance TEXT NOT NULL DEFAULT '',
+  notes TEXT NOT NULL DEFAULT ''
+);
+
+-- The lumped masses of a pantograph, head first (position 0); the spring and damper of a
+-- mass join it to the next one, the last one to the roof.
+CREATE TABLE pantograph_masses (
+  pantograph_id INTEGER NOT NULL REFERENCES pantographs(id) ON DELETE CASCADE,
+  position INTEGER NOT NULL CHECK (position >= 0),
+  mass_kg REAL NOT NULL CHECK (mass_kg > 0 AND mass_kg < 1000),
+  stiffness_N_per_m REAL NOT NULL CHECK (stiffness_N_per_m >= 0),
+  damping_Ns_per_m REAL NOT NULL CHECK (damping_Ns_per_m >= 0),
+  PRIMARY KEY (pantograph_id, position)
+);
+
+CREATE TABLE pantograph_contacts (
+  pantograph_id INTEGER NOT NULL REFERENCES pantographs(id) ON DELETE CASCADE,
+  position INTEGER NOT NULL CHECK (position IN (0, 1)),
+  stiffness_N_per_m REAL NOT NULL DEFAULT 0 CHECK (stiffness_N_per_m >= 0),
+  PRIMARY KEY (pantograph_id, position)
+);
+
+CREATE TABLE catenaries (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
+  contact_wire_id INTEGER NOT NULL REFERENCES wire_types(id) ON DELETE RESTRICT,
+  contact_tension_N REAL NOT NULL CHECK (contact_tension_N > 0 AND contact_tension_N < 1e6),
+  messenger_wire_id INTEGER NOT NULL REFERENCES wire_types(id) ON DELETE RESTRICT,
+  messenger_tension_N REAL NOT NULL CHECK (messenger_tension_N > 0 AND messenger_tension_N < 1e6),
+  rayleigh_alpha_per_s REAL NOT NULL DEFAULT 0 CHECK (rayleigh_alpha_per_s >= 0),
+  rayleigh_beta_s REAL NOT NULL DEFAULT 0 CHECK (rayleigh_beta_s >= 0),
+  start_x_m REAL NOT NULL DEFAULT 0,
+  ends TEXT NOT NULL DEFAULT 'fixed' CHECK (ends IN ('fixed', 'anchor')),
+  anchor_distance_m REAL NOT NULL DEFAULT 0 CHECK (anchor_distance_m >= 0),
+  anchor_contact_rise_m REAL NOT NULL DEFAULT 0,
+  anchor_messenger_rise_m REAL NOT NULL DEFAULT 0,
+  provenance TEXT NOT NULL DEFAULT '',
+  notes TEXT NOT NULL DEFAULT ''
+);
+
+-- Supports 0 … n of a catenary of n spans (support i starts span i; the last closes them).
+CREATE TABLE supports (
+  catenary_id INTEGER NOT NULL REFERENCES catenaries(id) ON DELETE CASCADE,
+  position INTEGER NOT NULL CHECK (position >= 0),
+  contact_height_m REAL NOT NULL CHECK (contact_height_m > 0 AND contact_height_m < 20),
+  encumbrance_m REAL NOT NULL CHECK (encumbrance_m > 0 AND encumbrance_m < 5),
+  steady_arm_id INTEGER REFERENCES complements(id) ON DELETE RESTRICT,
+  messenger_support_id INTEGER NOT NULL REFERENCES complements(id) ON DELETE RESTRICT,
+  PRIMARY KEY (catenary_id, position)
+);
+
+CREATE TABLE spans (
+  catenary_id INTEGER NOT NULL REFERENCES catenaries(id) ON DELETE CASCADE,
+  position INTEGER NOT NULL CHECK (position >= 0),
+  length_m REAL NOT NULL CHECK (length_m > 0 AND length_m < 200),
+  presag_m REAL NOT NULL DEFAULT 0 CHECK (abs(presag_m) < 1),
+  PRIMARY KEY (catenary_id, position)
+);
+
+CREATE TABLE droppers (
+  catenary_id INTEGER NOT NULL,
+  span_position INTEGER NOT NULL,
+  position INTEGER NOT NULL CHECK (position >= 0),
+  x_m REAL NOT NULL CHECK (x_m > 0),
+  dropper_type_id INTEGER NOT NULL REFERENCES dropper_types(id) ON DELETE RESTRICT,
+  PRIMARY KEY (catenary_id, span_position, position),
+  FOREIGN KEY (catenary_id, span_position) REFERENCES spans(catenary_id, position) ON DELETE CASCADE
+);
+
+-- A saved calculation: the line (one or two catenaries; the overlap is where they share
+-- supports), the train, the operation, solver and evaluation settings, a description to find
+-- it again.
+CREATE TABLE cases (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
+  description TEXT NOT NULL DEFAULT '',
+  catenary1_id INTEGER NOT NULL REFERENCES catenaries(id) ON DELETE RESTRICT,
+  catenary2_id INTEGER REFERENCES catenaries(id) ON DELETE RESTRICT,
+  speed_kmh REAL NOT NULL CHECK (speed_kmh > 0 AND speed_kmh <= 600),
+  start_x_m REAL NOT NULL,
+  end_x_m REAL NOT NULL,
+  integrator TEXT NOT NULL DEFAULT 'implicit' CHECK (integrator IN ('implicit', 'explicit')),
+  max_element_length_m REAL NOT NULL CHECK (max_element_length_m > 0 AND max_element_length_m <= 5),
+  time_step_s REAL NOT NULL CHECK (time_step_s >= 0 AND time_step_s <= 0.01),
+  contact_method TEXT NOT NULL DEFAULT 'penalty' CHECK (contact_method IN ('penalty', 'lagrange')),
+  contact_stiffness_N_per_m REAL NOT NULL CHECK (contact_stiffness_N_per_m > 0),
+  implicit_mass TEXT NOT NULL DEFAULT 'consistent' CHECK (implicit_mass IN ('consistent', 'lumped')),
+  hht_alpha REAL NOT NULL DEFAULT 0 CHECK (hht_alpha >= -0.34 AND hht_alpha <= 0),
+  output_interval_s REAL NOT NULL DEFAULT 0 CHECK (output_interval_s >= 0),
+  snapshot_rate_hz REAL NOT NULL DEFAULT 25 CHECK (snapshot_rate_hz >= 0),
+  window_start_m REAL NOT NULL,
+  window_end_m REAL NOT NULL,
+  filter_cutoff_hz REAL NOT NULL DEFAULT 20 CHECK (filter_cutoff_hz > 0),
+  uplift_supports_m TEXT NOT NULL DEFAULT '[]',  -- JSON array
+  provenance TEXT NOT NULL DEFAULT '[]',          -- JSON array of {item, value, tag}
+  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')),
+  modified_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')),
+  CHECK (end_x_m > start_x_m),
+  CHECK (window_end_m > window_start_m)
+);
+
+CREATE TABLE case_pantographs (
+  case_id INTEGER NOT NULL REFERENCES cases(id) ON DELETE CASCADE,
+  position INTEGER NOT NULL CHECK (position >= 0 AND position < 4),
+  pantograph_id INTEGER NOT NULL REFERENCES pantographs(id) ON DELETE RESTRICT,
+  offset_m REAL NOT NULL DEFAULT 0 CHECK (offset_m >= 0),
+  PRIMARY KEY (case_id, position)
+);
+
+-- Results of a case: the summary (statistics per pantograph and contact element, settings),
+-- time series stored as zlib-compressed float32 arrays, the solver version that made them.
+CREATE TABLE results (
+  id INTEGER PRIMARY KEY,
+  case_id INTEGER NOT NULL REFERENCES cases(id) ON DELETE CASCADE,
+  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')),
+  solver_version TEXT NOT NULL,
+  settings TEXT NOT NULL,     -- JSON
+  summary TEXT NOT NULL,      -- JSON, as summary.json
+  time_series BLOB NOT NULL,  -- qCompress'ed float32 columns (db/catalogue.cpp)
+  wall_s REAL NOT NULL CHECK (wall_s >= 0)
+);
+
+CREATE INDEX results_by_case ON results(case_id, created_at);
