@@ -9,5 +9,6 @@ int commandValidate(int argc, char** argv);
 int commandRun(int argc, char** argv);
 int commandBench(int argc, char** argv);
 int commandCatalogue(int argc, char** argv);
+int commandLinkage(int argc, char** argv);
 
 }  // namespace catenaria::cli

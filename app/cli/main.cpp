@@ -28,7 +28,8 @@ const char* kUsage =
     "  bench    [--indica] [--json]\n"
     "           real-time factor of the EN 50318 reference run per integrator; --indica: the\n"
     "           paper's test battery (Table 2) and the cost against spans and pantographs\n"
-    "  linkage  <file.json | --example> [--height h] [--json]    (not built yet)\n"
+    "  linkage  <file.json | --example> [--height h] [--json] [--save --db FILE]\n"
+    "           the four-bar frame and its equivalent two-mass pantograph\n"
     "  catalogue init --db FILE | list --table T [--json] | report [--table T] [--out DIR]\n"
     "           | export --case NAME --out FILE.json | import FILE.json   [--db FILE]\n"
     "           the SQLite catalogue (default: the user's, created on first use)\n"
@@ -84,11 +85,8 @@ int main(int argc, char** argv) {
             return commandBench(argc, argv);
         if (cmd == "catalogue")
             return commandCatalogue(argc, argv);
-        if (cmd == "linkage" || cmd == "catalogue") {
-            std::fprintf(stderr, "catenaria-cli: %s is not built yet in this version.\n",
-                         cmd.c_str());
-            return kExitRunFailed;
-        }
+        if (cmd == "linkage")
+            return commandLinkage(argc, argv);
         return usageError("unknown subcommand \"" + cmd + "\"");
     } catch (const UsageError& e) {
         return usageError(e.what());
