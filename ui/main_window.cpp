@@ -1,58 +1,559 @@
 #include "ui/main_window.hpp"
 
 #include <QApplication>
+#include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QJsonArray>
 #include <QLabel>
-#include <QListWidget>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressBar>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QSettings>
+#include <QSortFilterProxyModel>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QSqlTableModel>
+#include <QStandardItemModel>
 #include <QStatusBar>
+#include <QTableView>
 #include <QToolBar>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include "catenaria/version.hpp"
 #include "db/case_json.hpp"
+#include "model/reference_cases.hpp"
+#include "ui/case_editor.hpp"
+#include "ui/catalogue_report_pdf.hpp"
+#include "ui/report_pdf.hpp"
+#include "ui/results_window.hpp"
+#include "ui/run_controller.hpp"
+#include "ui/video_export.hpp"
 
 namespace catenaria::ui {
+namespace {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+// An edit of the case, undone by restoring the case before it.
+class CaseEdit : public QUndoCommand {
+  public:
+    CaseEdit(CaseEditor* editor, SimulationCase before, SimulationCase after)
+        : QUndoCommand(QObject::tr("edit")),
+          m_editor(editor),
+          m_before(std::move(before)),
+          m_after(std::move(after)) {}
+    void undo() override { m_editor->setCase(m_before); }
+    void redo() override {
+        if (m_first) {
+            m_first = false;
+            return;
+        }
+        m_editor->setCase(m_after);
+    }
+
+  private:
+    CaseEditor* m_editor;
+    SimulationCase m_before, m_after;
+    bool m_first = true;
+};
+
+std::shared_ptr<const dynamics::SimulationResult> g_last;  // the newest result of this session
+
+}  // namespace
+
+MainWindow::MainWindow(const QString& cataloguePath, QWidget* parent) : QMainWindow(parent) {
     setWindowTitle(tr("Catenaria — pantograph–catenary interaction"));
-    resize(1100, 700);
+    resize(1200, 800);
+    QString error;
+    m_catalogue = db::Catalogue::open(
+        cataloguePath.isEmpty() ? db::Catalogue::defaultPath() : cataloguePath, &error);
+    m_undo = new QUndoStack(this);
+    m_runner = new RunController(this);
     auto* central = new QWidget(this);
     auto* layout = new QVBoxLayout(central);
-    auto* title = new QLabel(tr("<h2>Catenaria</h2><p>Bundled cases:</p>"), central);
-    layout->addWidget(title);
-    m_cases = new QListWidget(central);
-    m_cases->setObjectName("bundledCases");
-    m_cases->addItems(db::bundledCaseNames());
-    layout->addWidget(m_cases);
+    m_editor = new CaseEditor(central);
+    layout->addWidget(m_editor, 1);
+    auto* row = new QHBoxLayout;
+    m_run = new QPushButton(tr("Run"));
+    m_run->setObjectName("runButton");
+    m_cancel = new QPushButton(tr("Cancel"));
+    m_cancel->setObjectName("cancelButton");
+    m_cancel->setEnabled(false);
+    m_progress = new QProgressBar;
+    m_progress->setObjectName("runProgress");
+    m_progress->setRange(0, 1000);
+    m_progress->setFormat(tr("ready"));
+    m_progress->setTextVisible(true);
+    row->addWidget(m_run);
+    row->addWidget(m_cancel);
+    row->addWidget(m_progress, 1);
+    layout->addLayout(row);
     setCentralWidget(central);
+    m_results = new ResultsWindow;
+    m_results->setObjectName("resultsWindow");
     buildMenus();
-    statusBar()->showMessage(tr("Ready"));
+    QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    updateRecentMenu();
+
+    connect(m_editor, &CaseEditor::edited, this, [this](const SimulationCase& before) {
+        m_undo->push(new CaseEdit(m_editor, before, m_editor->currentCase()));
+        setModified(true);
+    });
+    connect(m_editor, &CaseEditor::validityChanged, m_run,
+            [this](bool ok) { m_run->setEnabled(ok && !isRunning()); });
+    connect(m_run, &QPushButton::clicked, this, &MainWindow::runCase);
+    connect(m_cancel, &QPushButton::clicked, this, &MainWindow::cancelRun);
+    connect(m_runner, &RunController::progress, this, [this](double f, double x, double left) {
+        m_progress->setValue(static_cast<int>(1000 * f));
+        m_progress->setFormat(tr("x = %1 m — %2 % — about %3 s left")
+                                  .arg(x, 0, 'f', 1)
+                                  .arg(100 * f, 0, 'f', 0)
+                                  .arg(left, 0, 'f', 0));
+    });
+    connect(m_runner, &RunController::finished, this,
+            [this](std::shared_ptr<const dynamics::SimulationResult> r) {
+                g_last = r;
+                m_run->setEnabled(true);
+                m_cancel->setEnabled(false);
+                m_progress->setValue(1000);
+                m_progress->setFormat(tr("done in %1 s").arg(r->wallSeconds, 0, 'f', 2));
+                const SimulationCase& c = m_editor->currentCase();
+                QString error;
+                if (m_catalogue &&
+                    m_catalogue->caseNames().contains(QString::fromStdString(c.name)) &&
+                    !m_catalogue->saveResult(QString::fromStdString(c.name), c, *r, &error))
+                    say(error, true);
+                m_results->setRun(c, r);
+                m_results->show();
+                say(tr("Run finished: Fm %1 N, σ %2 N.")
+                        .arg(r->pantographs[0].totalStats.mean, 0, 'f', 1)
+                        .arg(r->pantographs[0].totalStats.sigma, 0, 'f', 1));
+                emit runFinished(true);
+            });
+    connect(m_runner, &RunController::cancelled, this, [this] {
+        m_run->setEnabled(true);
+        m_cancel->setEnabled(false);
+        m_progress->setFormat(tr("cancelled"));
+        say(tr("Run cancelled; the case and the catalogue are as they were."));
+        emit runFinished(false);
+    });
+    connect(m_runner, &RunController::failed, this, [this](const QString& msg) {
+        m_run->setEnabled(true);
+        m_cancel->setEnabled(false);
+        m_progress->setFormat(tr("failed"));
+        say(tr("The run failed: %1").arg(msg), true);
+        emit runFinished(false);
+    });
+
+    if (!m_catalogue)
+        say(error, true);
+    else
+        openCase("en50318-2002-250");
+    setModified(false);
+}
+
+MainWindow::~MainWindow() {
+    m_runner->cancel();
+    delete m_results;
 }
 
 void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
+    file->addAction(tr("&New case"), this, &MainWindow::newCase)->setShortcut(QKeySequence::New);
+    file->addAction(tr("&Open case…"), this, &MainWindow::showOpenDialog)
+        ->setShortcut(QKeySequence::Open);
+    file->addAction(tr("&Save"), this, &MainWindow::saveCase)->setShortcut(QKeySequence::Save);
+    file->addAction(tr("Save &as…"), this, &MainWindow::saveCaseAs)
+        ->setShortcut(QKeySequence::SaveAs);
+    m_recent = file->addMenu(tr("&Recent cases"));
+    file->addSeparator();
+    file->addAction(tr("&Import case…"), this, &MainWindow::importCase);
+    file->addAction(tr("&Export case…"), this, &MainWindow::exportCase);
+    file->addAction(tr("Export &report…"), this, &MainWindow::exportReport);
+    file->addAction(tr("Export &video…"), this, &MainWindow::exportVideo);
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    edit->addAction(tr("Cu&t"))->setShortcut(QKeySequence::Cut);
-    edit->addAction(tr("&Copy"))->setShortcut(QKeySequence::Copy);
-    edit->addAction(tr("&Paste"))->setShortcut(QKeySequence::Paste);
-    menuBar()->addMenu(tr("&Catalogue"));
-    menuBar()->addMenu(tr("&Reports"));
-    menuBar()->addMenu(tr("&Tools"));
+    QAction* undo = m_undo->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = m_undo->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    auto forward = [](const char* slot) {
+        return [slot] {
+            if (QWidget* w = QApplication::focusWidget())
+                QMetaObject::invokeMethod(w, slot);
+        };
+    };
+    edit->addAction(tr("Cu&t"), this, forward("cut"))->setShortcut(QKeySequence::Cut);
+    edit->addAction(tr("&Copy"), this, forward("copy"))->setShortcut(QKeySequence::Copy);
+    edit->addAction(tr("&Paste"), this, forward("paste"))->setShortcut(QKeySequence::Paste);
+    QMenu* cat = menuBar()->addMenu(tr("&Catalogue"));
+    for (const QString& t : db::Catalogue::listableTables())
+        cat->addAction(t, this, [this, t] { showCatalogueTable(t); });
+    QMenu* reports = menuBar()->addMenu(tr("&Reports"));
+    reports->addAction(tr("Catalogue listing (PDF)…"), this, [this] {
+        const QString path =
+            QFileDialog::getSaveFileName(this, tr("Catalogue listing"), "catalogue.pdf");
+        QString error;
+        int pages = 0;
+        if (!path.isEmpty() && m_catalogue)
+            writeCatalogueReport(*m_catalogue, db::Catalogue::listableTables(), path, &pages,
+                                 &error)
+                ? say(tr("Wrote %1 (%2 pages).").arg(path).arg(pages))
+                : say(error, true);
+    });
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    tools->addAction(tr("&Check the catalogue"), this, &MainWindow::checkDatabase);
+    tools->addAction(tr("&Back up the catalogue…"), this, &MainWindow::backupDatabase);
+    tools->addAction(tr("C&ompact the catalogue"), this, &MainWindow::compactDatabase);
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Catenaria"), this, &MainWindow::showAbout);
     QToolBar* tb = addToolBar(tr("Main"));
     tb->setObjectName("mainToolBar");
-    tb->addAction(quit);
+    tb->addAction(undo);
+    tb->addAction(redo);
+}
+
+void MainWindow::say(const QString& message, bool error) {
+    m_lastMessage = message;
+    statusBar()->showMessage(message, error ? 0 : 8000);
+    if (error)
+        statusBar()->setStyleSheet("color: #b00020;");
+    else
+        statusBar()->setStyleSheet(QString());
+}
+
+bool MainWindow::openCase(const QString& name) {
+    if (!m_catalogue)
+        return false;
+    QString error;
+    const auto c = m_catalogue->loadCase(name, &error);
+    if (!c) {
+        say(error, true);
+        return false;
+    }
+    m_editor->setCase(*c);
+    m_undo->clear();
+    setModified(false);
+    addRecent(name);
+    QString e2;
+    if (const auto last = m_catalogue->lastResult(name, &e2))
+        say(tr("Opened %1; last result: Fm %2 N.")
+                .arg(name)
+                .arg((*last)["pantographs"]
+                         .toArray()[0]
+                         .toObject()["metrics"]
+                         .toArray()[0]
+                         .toObject()["value"]
+                         .toDouble(),
+                     0, 'f', 1));
+    else
+        say(tr("Opened %1.").arg(name));
+    return true;
+}
+
+bool MainWindow::saveCase() {
+    if (!m_catalogue)
+        return false;
+    QString error;
+    if (!m_catalogue->saveCase(m_editor->currentCase(), &error)) {
+        say(error, true);
+        return false;
+    }
+    setModified(false);
+    addRecent(QString::fromStdString(m_editor->currentCase().name));
+    say(tr("Saved %1.").arg(QString::fromStdString(m_editor->currentCase().name)));
+    return true;
+}
+
+void MainWindow::saveCaseAs() {
+    bool ok = false;
+    const QString name = QInputDialog::getText(
+        this, tr("Save as"), tr("Name of the new case"), QLineEdit::Normal,
+        QString::fromStdString(m_editor->currentCase().name) + tr(" (variant)"), &ok);
+    if (!ok || name.isEmpty())
+        return;
+    SimulationCase c = m_editor->currentCase();
+    c.name = name.toStdString();
+    m_editor->setCase(c);
+    saveCase();
+}
+
+void MainWindow::newCase() {
+    if (!confirmDiscard())
+        return;
+    SimulationCase c = en50318Case(250.0);
+    c.name = "new case";
+    c.description.clear();
+    m_editor->setCase(c);
+    m_undo->clear();
+    setModified(true);
+}
+
+void MainWindow::runCase() {
+    const QStringList p = m_editor->problems();
+    if (!p.isEmpty()) {
+        say(tr("Cannot run: %1").arg(p.front()), true);
+        return;
+    }
+    m_run->setEnabled(false);
+    m_cancel->setEnabled(true);
+    m_progress->setValue(0);
+    m_progress->setFormat(tr("starting…"));
+    m_runner->start(m_editor->currentCase());
+}
+
+void MainWindow::cancelRun() {
+    m_runner->cancel();
+}
+bool MainWindow::isRunning() const {
+    return m_runner->running();
+}
+
+void MainWindow::showOpenDialog() {
+    if (!m_catalogue || !confirmDiscard())
+        return;
+    QDialog d(this);
+    d.setWindowTitle(tr("Open a case"));
+    d.resize(900, 500);
+    auto* v = new QVBoxLayout(&d);
+    auto* filter = new QLineEdit;
+    filter->setPlaceholderText(tr("Filter by name or description…"));
+    v->addWidget(filter);
+    auto* model = new QStandardItemModel(&d);
+    model->setHorizontalHeaderLabels(
+        {tr("name"), tr("description"), tr("modified"), tr("last result")});
+    QString error;
+    if (const auto rows = m_catalogue->list("cases", &error))
+        for (const auto& r : *rows)
+            model->appendRow({new QStandardItem(r["name"].toString()),
+                              new QStandardItem(r["description"].toString()),
+                              new QStandardItem(r["modified_at"].toString()),
+                              new QStandardItem(r["last_result"].toString())});
+    auto* proxy = new QSortFilterProxyModel(&d);
+    proxy->setSourceModel(model);
+    proxy->setFilterKeyColumn(-1);
+    proxy->setFilterCaseSensitivity(Qt::CaseInsensitive);
+    auto* view = new QTableView;
+    view->setModel(proxy);
+    view->setSelectionBehavior(QAbstractItemView::SelectRows);
+    view->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+    v->addWidget(view);
+    connect(filter, &QLineEdit::textChanged, proxy, &QSortFilterProxyModel::setFilterFixedString);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Open | QDialogButtonBox::Cancel);
+    auto* duplicate =
+        buttons->addButton(tr("Duplicate as a variant"), QDialogButtonBox::ActionRole);
+    v->addWidget(buttons);
+    auto selected = [&] {
+        return proxy->data(proxy->index(view->currentIndex().row(), 0)).toString();
+    };
+    connect(buttons, &QDialogButtonBox::accepted, &d, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
+    connect(view, &QTableView::doubleClicked, &d, &QDialog::accept);
+    connect(duplicate, &QPushButton::clicked, &d, [&] {
+        if (!openCase(selected()))
+            return;
+        d.reject();
+        saveCaseAs();
+    });
+    if (d.exec() == QDialog::Accepted && !selected().isEmpty())
+        openCase(selected());
+}
+
+void MainWindow::showCatalogueTable(const QString& table) {
+    if (!m_catalogue)
+        return;
+    QDialog d(this);
+    d.setWindowTitle(tr("Catalogue — %1").arg(table));
+    d.resize(1000, 500);
+    auto* v = new QVBoxLayout(&d);
+    auto* model = new QSqlTableModel(&d, m_catalogue->database());
+    model->setTable(table);
+    model->setEditStrategy(QSqlTableModel::OnManualSubmit);
+    model->select();
+    auto* view = new QTableView;
+    view->setModel(model);
+    v->addWidget(view);
+    auto* message = new QLabel;
+    message->setStyleSheet("color: #b00020;");
+    v->addWidget(message);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Save | QDialogButtonBox::Close);
+    auto* del = buttons->addButton(tr("Delete the selected row"), QDialogButtonBox::ActionRole);
+    v->addWidget(buttons);
+    connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
+    connect(buttons->button(QDialogButtonBox::Save), &QPushButton::clicked, &d, [&] {
+        if (!model->submitAll()) {
+            message->setText(tr("Not saved: %1").arg(model->lastError().text()));
+            model->revertAll();
+        } else {
+            message->clear();
+        }
+    });
+    connect(del, &QPushButton::clicked, &d, [&] {
+        const int row = view->currentIndex().row();
+        if (row < 0)
+            return;
+        QString error;
+        const QString name = model->data(model->index(row, model->fieldIndex("name"))).toString();
+        if (!m_catalogue->remove(table, name, &error))
+            message->setText(error);
+        else
+            model->select();
+    });
+    d.exec();
+}
+
+void MainWindow::importCase() {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Import case"), {}, tr("Case files (*.json)"));
+    if (path.isEmpty())
+        return;
+    auto r = db::readCaseFile(path);
+    if (!r.ok()) {
+        QMessageBox::warning(this, tr("Import"), r.errors.join("\n"));
+        return;
+    }
+    QString error;
+    if (!m_catalogue || !m_catalogue->saveCase(r.simulationCase, &error))
+        return say(error, true);
+    openCase(QString::fromStdString(r.simulationCase.name));
+}
+
+void MainWindow::exportCase() {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export case"), QString::fromStdString(m_editor->currentCase().name) + ".json");
+    QString error;
+    if (!path.isEmpty() && !db::writeCaseFile(m_editor->currentCase(), path, &error))
+        say(error, true);
+}
+
+void MainWindow::exportReport() {
+    if (!g_last)
+        return say(tr("Run the case first: the report describes a result."), true);
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export report"), "report.pdf");
+    QString error;
+    ReportInfo info;
+    if (!path.isEmpty())
+        writeReport(m_editor->currentCase(), *g_last, path, &info, &error)
+            ? say(tr("Wrote %1 (%2 pages).").arg(path).arg(info.pages))
+            : say(error, true);
+}
+
+void MainWindow::exportVideo() {
+    if (!g_last)
+        return say(tr("Run the case first: the video shows a result."), true);
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export video"), "animation.mp4");
+    if (path.isEmpty())
+        return;
+    QProgressDialog progress(tr("Encoding the video…"), tr("Cancel"), 0, 1000, this);
+    progress.setWindowModality(Qt::WindowModal);
+    QString error;
+    VideoReport rep;
+    const bool ok = ui::exportVideo(m_editor->currentCase(), *g_last, path, VideoOptions{}, &rep,
+                                    &error, [&](long done, long all) {
+                                        progress.setValue(static_cast<int>(1000 * done / all));
+                                        QApplication::processEvents();
+                                        return !progress.wasCanceled();
+                                    });
+    ok ? say(tr("Wrote %1 (%2 frames).").arg(path).arg(rep.frames)) : say(error, true);
+}
+
+void MainWindow::checkDatabase() {
+    QString error;
+    if (m_catalogue && m_catalogue->integrityCheck(&error))
+        say(tr("The catalogue is sound."));
+    else
+        say(error, true);
+}
+
+void MainWindow::backupDatabase() {
+    if (!m_catalogue)
+        return;
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Back up the catalogue"), "catalogue-backup.sqlite");
+    if (path.isEmpty())
+        return;
+    QSqlQuery q(m_catalogue->database());
+    q.prepare("VACUUM INTO ?");
+    q.addBindValue(path);
+    q.exec() ? say(tr("Backed up to %1.").arg(path)) : say(q.lastError().text(), true);
+}
+
+void MainWindow::compactDatabase() {
+    if (!m_catalogue)
+        return;
+    QSqlQuery q(m_catalogue->database());
+    q.exec("VACUUM") ? say(tr("The catalogue is compacted.")) : say(q.lastError().text(), true);
 }
 
 void MainWindow::showAbout() {
-    QMessageBox::about(this, tr("About Catenaria"),
-                       tr("<b>Catenaria</b> %1<br>Pantograph–catenary dynamic interaction, after "
-                          "the INDICA tool (Benet et al.).")
-                           .arg(QString::fromUtf8(kVersionString)));
+    QMessageBox::about(
+        this, tr("About Catenaria"),
+        tr("<b>Catenaria</b> %1<br>Pantograph–catenary dynamic interaction, after the INDICA tool "
+           "(Benet et al.). Catalogue: %2")
+            .arg(QString::fromUtf8(kVersionString),
+                 m_catalogue ? m_catalogue->path() : tr("none")));
+}
+
+void MainWindow::setModified(bool m) {
+    m_modified = m;
+    setWindowModified(m);
+    setWindowTitle(
+        tr("Catenaria — %1[*]").arg(QString::fromStdString(m_editor->currentCase().name)));
+}
+
+void MainWindow::addRecent(const QString& name) {
+    QSettings s;
+    QStringList r = s.value("recentCases").toStringList();
+    r.removeAll(name);
+    r.prepend(name);
+    s.setValue("recentCases", r.mid(0, 8));
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+    m_recent->clear();
+    for (const QString& n : QSettings().value("recentCases").toStringList())
+        m_recent->addAction(n, this, [this, n] {
+            if (confirmDiscard())
+                openCase(n);
+        });
+}
+
+bool MainWindow::confirmDiscard() {
+    if (!m_modified)
+        return true;
+    const auto b =
+        QMessageBox::question(this, tr("Unsaved changes"),
+                              tr("The case %1 has unsaved changes. Save them?")
+                                  .arg(QString::fromStdString(m_editor->currentCase().name)),
+                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (b == QMessageBox::Save)
+        return saveCase();
+    return b == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    if (!confirmDiscard()) {
+        e->ignore();
+        return;
+    }
+    m_runner->cancel();
+    QSettings().setValue("window/geometry", saveGeometry());
+    m_results->close();
+    e->accept();
 }
 
 }  // namespace catenaria::ui

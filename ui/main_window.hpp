@@ -1,22 +1,83 @@
-// The main window (paper section 7): menus for the everyday utilities, the "Process" (case
-// editing and runs), catalogue maintenance, reports and technical utilities; a status bar.
+// The main window (paper section 7): the everyday utilities (File, Edit), the main "Process"
+// (the tabbed case editor and its runs), the maintenance of the component catalogue, reports
+// and technical utilities; a status bar with the run's progress. Edits go through an undo
+// stack; runs go to a worker thread; results open in their own tabbed window and are stored
+// with the case. Window layout and recent cases are kept in QSettings.
 #pragma once
 
 #include <QMainWindow>
+#include <memory>
+
+#include "db/catalogue.hpp"
+#include "model/simulation_case.hpp"
 
 class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QUndoStack;
+class QMenu;
 
 namespace catenaria::ui {
+
+class CaseEditor;
+class ResultsWindow;
+class RunController;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
-    explicit MainWindow(QWidget* parent = nullptr);
+    // catalogue: the catalogue file to use (empty: the user's).
+    explicit MainWindow(const QString& catalogue = {}, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    bool openCase(const QString& name);
+    bool saveCase();
+    void runCase();
+    void cancelRun();
+    bool isRunning() const;
+    bool isModified() const { return m_modified; }
+    CaseEditor* editor() const { return m_editor; }
+    ResultsWindow* results() const { return m_results; }
+    db::Catalogue* catalogue() const { return m_catalogue.get(); }
+    QProgressBar* progress() const { return m_progress; }
+    QString lastMessage() const { return m_lastMessage; }
+
+  signals:
+    void runFinished(bool ok);
+
+  protected:
+    void closeEvent(QCloseEvent* e) override;
 
   private:
     void buildMenus();
+    void showOpenDialog();
+    void showCatalogueTable(const QString& table);
+    void newCase();
+    void saveCaseAs();
+    void importCase();
+    void exportCase();
+    void exportReport();
+    void exportVideo();
+    void checkDatabase();
+    void backupDatabase();
+    void compactDatabase();
     void showAbout();
-    QListWidget* m_cases = nullptr;
+    void setModified(bool m);
+    void addRecent(const QString& name);
+    void updateRecentMenu();
+    bool confirmDiscard();
+    void say(const QString& message, bool error = false);
+
+    std::unique_ptr<db::Catalogue> m_catalogue;
+    CaseEditor* m_editor = nullptr;
+    ResultsWindow* m_results = nullptr;
+    RunController* m_runner = nullptr;
+    QUndoStack* m_undo = nullptr;
+    QProgressBar* m_progress = nullptr;
+    QPushButton *m_run = nullptr, *m_cancel = nullptr;
+    QMenu* m_recent = nullptr;
+    bool m_modified = false;
+    QString m_lastMessage;
 };
 
 }  // namespace catenaria::ui

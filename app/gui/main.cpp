@@ -1,5 +1,6 @@
-// catenaria: the desktop application.
+// catenaria: the desktop application. `catenaria [--db FILE]` (default: the user's catalogue).
 #include <QApplication>
+#include <QCommandLineParser>
 
 #include "ui/main_window.hpp"
 
@@ -7,7 +8,11 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setOrganizationName("Catenaria");
     QApplication::setApplicationName("Catenaria");
-    catenaria::ui::MainWindow w;
+    QCommandLineParser parser;
+    parser.addHelpOption();
+    parser.addOption({"db", QApplication::translate("main", "The catalogue file to use."), "FILE"});
+    parser.process(app);
+    catenaria::ui::MainWindow w(parser.value("db"));
     w.show();
     return QApplication::exec();
 }

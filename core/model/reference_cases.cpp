@@ -181,7 +181,11 @@ SimulationCase indicaCase(int test, int pantographs) {
     c.operation = {kmhToMs(200.0), 0.5, length - 0.5 + offset};
     c.solver.maxElementLength = 0.25;
     c.solver.timeStep = 5.0e-4;
-    c.evaluation = {0.0, length, 20.0, {}};
+    // Evaluation away from the fixed line ends: the inner spans, their supports.
+    std::vector<double> inner;
+    for (int s = 1; s < r.nv; ++s)
+        inner.push_back(s * r.lv);
+    c.evaluation = {r.lv, length - r.lv, 20.0, inner};
     return c;
 }
 

@@ -1,0 +1,154 @@
+// The desktop application, offscreen: a case built through the editor's widgets, run in the
+// worker, its diagrams and statistics; cancel; reopen; bad input refused; undo. Screenshots of
+// the main window, every editor tab and every results tab go to <build>/screenshots.
+#include <qcustomplot.h>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QEventLoop>
+#include <QLabel>
+#include <QMenuBar>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <catch2/catch.hpp>
+
+#include "dynamics/simulation.hpp"
+#include "ui/case_editor.hpp"
+#include "ui/main_window.hpp"
+#include "ui/results_window.hpp"
+#include "ui/ui_test_support.hpp"
+
+using namespace catenaria;
+
+namespace {
+
+// Waits for the window's runFinished signal; returns its flag (false on timeout too).
+bool waitForRun(ui::MainWindow& w, int timeoutMs = 120000) {
+    QEventLoop loop;
+    bool ok = false, done = false;
+    QObject::connect(&w, &ui::MainWindow::runFinished, &loop, [&](bool r) {
+        ok = r;
+        done = true;
+        loop.quit();
+    });
+    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
+    if (!done)
+        loop.exec();
+    return ok;
+}
+
+template <class T>
+T* child(QWidget& w, const char* name) {
+    T* c = w.findChild<T*>(name);
+    REQUIRE(c);
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("a case edited through the widgets runs in the worker and shows its results",
+          "[ui][gui]") {
+    test::application();
+    QTemporaryDir dir;
+    ui::MainWindow w(dir.filePath("catalogue.sqlite"));
+    w.show();
+    QStringList menus;
+    for (QAction* a : w.menuBar()->actions())
+        menus << a->text().remove('&');
+    CHECK(menus == QStringList({"File", "Edit", "Catalogue", "Reports", "Tools", "Help"}));
+    REQUIRE(w.openCase("indica-test4-p2"));
+    // Edit through the widgets: speed 220 km/h, a description.
+    child<QDoubleSpinBox>(w, "speed")->setValue(220.0);
+    child<QPlainTextEdit>(w, "caseDescription")
+        ->setPlainText("INDICA test 4 with two pantographs at 220 km/h");
+    CHECK(w.isModified());
+    CHECK(w.editor()->currentCase().operation.speed == Approx(kmhToMs(220.0)));
+    // Screenshots of the main window and every editor tab.
+    QTabWidget* tabs = w.editor()->tabs();
+    for (int i = 0; i < tabs->count(); ++i) {
+        tabs->setCurrentIndex(i);
+        QApplication::processEvents();
+        test::saveScreenshot(w, QString("editor_%1_%2").arg(i + 1).arg(tabs->tabText(i).toLower()));
+    }
+    tabs->setCurrentIndex(1);
+    test::saveScreenshot(w, "main_window");
+    REQUIRE(w.saveCase());
+    w.runCase();
+    REQUIRE(waitForRun(w));
+    // The diagrams hold data and the statistics equal a direct core run of the same case.
+    ui::ResultsWindow* res = w.results();
+    for (int i = 0; i < 5; ++i) {
+        REQUIRE(res->plot(i)->plottableCount() > 0);
+        CHECK(res->plot(i)->plottable(0)->interface1D()->dataCount() > 10);
+    }
+    const auto direct = dynamics::runSimulation(w.editor()->currentCase());
+    CHECK(res->statistics()->item(1, 1)->text().toDouble() ==
+          Approx(direct.pantographs[0].totalStats.sigma).margin(0.006));
+    CHECK(res->statistics()->item(0, 2)->text().toDouble() ==
+          Approx(direct.pantographs[1].totalStats.mean).margin(0.006));
+    res->resize(1200, 760);
+    for (int i = 0; i < res->tabs()->count(); ++i) {
+        res->tabs()->setCurrentIndex(i);
+        QApplication::processEvents();
+        test::saveScreenshot(*res, QString("results_%1").arg(i + 1));
+    }
+    // The result was stored with the case; reopening shows it.
+    QString error;
+    CHECK(w.catalogue()->lastResult("indica-test4-p2", &error));
+    REQUIRE(w.openCase("en50318-2002-250"));
+    REQUIRE(w.openCase("indica-test4-p2"));
+    CHECK(w.editor()->currentCase().description ==
+          "INDICA test 4 with two pantographs at 220 km/h");
+    CHECK(w.lastMessage().contains("last result"));
+}
+
+TEST_CASE("a run can be cancelled and leaves the case as it was", "[ui][gui]") {
+    test::application();
+    QTemporaryDir dir;
+    ui::MainWindow w(dir.filePath("catalogue.sqlite"));
+    w.show();
+    REQUIRE(w.openCase("en50318-2002-300"));
+    w.runCase();
+    QTimer::singleShot(300, &w, [&] { w.cancelRun(); });
+    CHECK_FALSE(waitForRun(w, 20000));
+    CHECK_FALSE(w.isRunning());
+    CHECK(w.progress()->format() == "cancelled");
+    CHECK_FALSE(w.isModified());
+    QString error;
+    CHECK_FALSE(w.catalogue()->lastResult("en50318-2002-300", &error));
+}
+
+TEST_CASE("bad input is refused with its message and edits can be undone", "[ui][gui]") {
+    test::application();
+    QTemporaryDir dir;
+    ui::MainWindow w(dir.filePath("catalogue.sqlite"));
+    w.show();
+    REQUIRE(w.openCase("en50318-2002-250"));
+    auto* speed = child<QDoubleSpinBox>(w, "speed");
+    speed->setValue(0.0);
+    auto* run = child<QPushButton>(w, "runButton");
+    CHECK_FALSE(run->isEnabled());
+    CHECK(child<QLabel>(w, "caseProblems")->text().contains("operation: speed must be positive."));
+    test::saveScreenshot(w, "editor_invalid_speed");
+    w.runCase();  // refused, with the message
+    CHECK(w.lastMessage().contains("speed must be positive"));
+    // Undo restores the speed.
+    QAction* undo = nullptr;
+    for (QAction* a : w.findChildren<QAction*>())
+        if (a->text().startsWith("&Undo"))
+            undo = a;
+    REQUIRE(undo);
+    undo->trigger();
+    CHECK(w.editor()->currentCase().operation.speed == Approx(kmhToMs(250.0)));
+    CHECK(run->isEnabled());
+    // A dropper outside its span, typed into the span table.
+    auto* spans = child<QTableWidget>(w, "spanTable");
+    spans->item(2, 4)->setText("5, 70");
+    CHECK(child<QLabel>(w, "caseProblems")
+              ->text()
+              .contains("span 3, dropper 2: position 70 m is outside the span"));
+}
