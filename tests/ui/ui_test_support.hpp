@@ -15,8 +15,10 @@ inline QApplication& application() {
     static char* argv[] = {name, nullptr};
     if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
-    static QApplication app(argc, argv);
-    return app;
+    // Never destroyed: a static QApplication would be torn down after Qt's own globals (QtSql's
+    // connection list), and crash at exit.
+    static QApplication* app = new QApplication(argc, argv);
+    return *app;
 }
 
 inline QString saveScreenshot(QWidget& w, const QString& name) {
