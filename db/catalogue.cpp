@@ -745,6 +745,32 @@ bool Catalogue::remove(const QString& table, const QString& name, QString* error
     return true;
 }
 
+bool Catalogue::saveDerivedPantograph(const QString& linkageName, const QJsonObject& definition,
+                                      const QString& linkageProvenance, const PantographType& p,
+                                      double height, QString* error) {
+    try {
+        Transaction t(m_db);
+        exec(m_db, "INSERT OR IGNORE INTO linkages (name, definition, provenance) VALUES (?, ?, ?)",
+             {linkageName,
+              QString::fromUtf8(QJsonDocument(definition).toJson(QJsonDocument::Compact)),
+              linkageProvenance});
+        if (scalar(m_db, "SELECT id FROM pantographs WHERE name = ?", {qs(p.name)}).isValid())
+            throw DbError{
+                QObject::tr("pantograph \"%1\" is already in the catalogue.").arg(qs(p.name))};
+        const qint64 id = ensurePantograph(m_db, p);
+        exec(m_db,
+             "UPDATE pantographs SET linkage_id = (SELECT id FROM linkages WHERE name = ?), "
+             "linkage_height_m = ?, "
+             "provenance = ? WHERE id = ?",
+             {linkageName, height, QObject::tr("%1 (equivalent model, eq. 14–15)").arg(qs(p.name)),
+              id});
+        t.commit();
+    } catch (const DbError& e) {
+        return fail(error, QObject::tr("the pantograph was not saved: %1").arg(e.message));
+    }
+    return true;
+}
+
 bool Catalogue::saveResult(const QString& caseName, const SimulationCase& c,
                            const dynamics::SimulationResult& r, QString* error) {
     // Columns of float32: time, then per pantograph position, total raw, total filtered, per

@@ -53,6 +53,11 @@ class Catalogue {
     // component is in use.
     bool remove(const QString& table, const QString& name, QString* error);
 
+    // Saves a linkage (its JSON definition) and the lumped pantograph derived from it at a
+    // working height, with the provenance "from linkage X at height Y", in one transaction.
+    bool saveDerivedPantograph(const QString& linkageName, const QJsonObject& definition,
+                               const QString& linkageProvenance, const PantographType& p,
+                               double height, QString* error);
     // Stores a run's result with its case; reads the newest one back (its summary).
     bool saveResult(const QString& caseName, const SimulationCase& c,
                     const dynamics::SimulationResult& r, QString* error);

@@ -33,6 +33,7 @@
 #include "model/reference_cases.hpp"
 #include "ui/case_editor.hpp"
 #include "ui/catalogue_report_pdf.hpp"
+#include "ui/linkage_dialog.hpp"
 #include "ui/report_pdf.hpp"
 #include "ui/results_window.hpp"
 #include "ui/run_controller.hpp"
@@ -215,6 +216,10 @@ void MainWindow::buildMenus() {
                 : say(error, true);
     });
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    tools->addAction(tr("&Linkage study…"), this, [this] {
+        LinkageDialog d(m_catalogue.get(), this);
+        d.exec();
+    });
     tools->addAction(tr("&Check the catalogue"), this, &MainWindow::checkDatabase);
     tools->addAction(tr("&Back up the catalogue…"), this, &MainWindow::backupDatabase);
     tools->addAction(tr("C&ompact the catalogue"), this, &MainWindow::compactDatabase);

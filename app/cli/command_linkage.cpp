@@ -5,7 +5,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSqlQuery>
 #include <cmath>
 #include <cstdio>
 
@@ -13,14 +12,16 @@
 #include "cli/commands.hpp"
 #include "db/catalogue.hpp"
 #include "db/linkage_json.hpp"
+#include "dynamics/simulation.hpp"
 #include "linkage/four_bar.hpp"
+#include "model/reference_cases.hpp"
 #include "model/validation.hpp"
 
 namespace catenaria::cli {
 
 int commandLinkage(int argc, char** argv) {
-    const Args a =
-        parseArgs(argc, argv, 2, {"--json", "--example", "--save"}, {"--height", "--db"});
+    const Args a = parseArgs(argc, argv, 2, {"--json", "--example", "--save", "--compare"},
+                             {"--height", "--db"});
     linkage::Linkage l;
     if (a.flag("--example")) {
         l = linkage::exampleLinkage();
@@ -84,53 +85,60 @@ int commandLinkage(int argc, char** argv) {
         if (!cat)
             throw InputError(error.toStdString());
         const PantographType p = linkage::lumpedPantograph(l, e);
-        auto& dbh = cat->database();
-        dbh.transaction();
-        QSqlQuery q(dbh);
-        q.prepare("INSERT OR IGNORE INTO linkages (name, definition, provenance) VALUES (?, ?, ?)");
-        q.addBindValue(QString::fromStdString(l.name));
-        q.addBindValue(
-            QString::fromUtf8(QJsonDocument(db::linkageToJson(l)).toJson(QJsonDocument::Compact)));
-        q.addBindValue(a.flag("--example") ? "bundled illustrative example [A]"
-                                           : "from " + QString::fromStdString(a.positional[0]));
-        bool ok = q.exec();
-        q.prepare(
-            "INSERT INTO pantographs (name, static_force_N, linkage_id, linkage_height_m, "
-            "provenance) VALUES "
-            "(?, ?, (SELECT id FROM linkages WHERE name = ?), ?, ?)");
-        q.addBindValue(QString::fromStdString(p.name));
-        q.addBindValue(p.staticForce);
-        q.addBindValue(QString::fromStdString(l.name));
-        q.addBindValue(height);
-        q.addBindValue(QString::fromStdString(p.name) + " (equivalent model, eq. 14-15)");
-        ok = ok && q.exec();
-        const QVariant id = q.lastInsertId();
-        for (std::size_t i = 0; ok && i < p.masses.size(); ++i) {
-            q.prepare(
-                "INSERT INTO pantograph_masses (pantograph_id, position, mass_kg, "
-                "stiffness_N_per_m, damping_Ns_per_m) "
-                "VALUES (?, ?, ?, ?, ?)");
-            q.addBindValue(id);
-            q.addBindValue(static_cast<int>(i));
-            q.addBindValue(p.masses[i]);
-            q.addBindValue(p.stiffness[i]);
-            q.addBindValue(p.damping[i]);
-            ok = q.exec();
+        const QString provenance = a.flag("--example")
+                                       ? QString("bundled illustrative example [A]")
+                                       : "from " + QString::fromStdString(a.positional[0]);
+        if (!cat->saveDerivedPantograph(QString::fromStdString(l.name), db::linkageToJson(l),
+                                        provenance, p, height, &error))
+            throw InputError("linkage --save: " + error.toStdString());
+    }
+    // --compare: the linearized and the nonlinear frame on the EN 50318 line (4 spans, 250 km/h)
+    // at working heights around the chosen one.
+    QJsonArray comparison;
+    if (a.flag("--compare")) {
+        auto shared = std::make_shared<linkage::Linkage>(l);
+        if (!a.flag("--json"))
+            std::printf(
+                "Linearized against nonlinear frame, EN 50318 line of 4 spans at 250 km/h (window "
+                "60-180 m):\n"
+                "  height [m]   Fm lin   Fm nonlin   sigma lin   sigma nonlin   max lin   max "
+                "nonlin\n");
+        for (double dh : {-0.3, 0.0, 0.3}) {
+            const double hh = height + dh;
+            double a0 = 0.0;
+            try {
+                a0 = linkage::alphaForHeight(l, hh);
+            } catch (const InputError&) {
+                continue;
+            }
+            const auto eqh = linkage::equivalentAt(l, a0);
+            if (!(eqh.k_D > 0.0) || !(eqh.F > 0.0))
+                continue;  // no stable lumped model there
+            SimulationCase c = en50318Case(250.0);
+            c.catenaries[0].spans.resize(4);
+            c.operation = {kmhToMs(250.0), 10.0, 230.0};
+            c.evaluation = {60.0, 180.0, 20.0, {60.0, 120.0, 180.0}};
+            c.solver.maxElementLength = 0.5;
+            c.solver.snapshotRate = 0.0;
+            c.train[0].type = linkage::lumpedPantograph(l, eqh);
+            const auto lin = dynamics::runSimulation(c);
+            c.train[0].type.linkage = shared;
+            c.train[0].type.linkageAlpha0 = a0;
+            const auto non = dynamics::runSimulation(c);
+            const auto &x = lin.pantographs[0].totalStats, &y = non.pantographs[0].totalStats;
+            comparison.append(QJsonObject{
+                {"height_m", hh},
+                {"linear", QJsonObject{{"mean_N", x.mean}, {"sigma_N", x.sigma}, {"max_N", x.max}}},
+                {"nonlinear",
+                 QJsonObject{{"mean_N", y.mean}, {"sigma_N", y.sigma}, {"max_N", y.max}}}});
+            if (!a.flag("--json"))
+                std::printf("  %10.2f %8.1f %11.1f %11.2f %14.2f %9.1f %12.1f\n", hh, x.mean,
+                            y.mean, x.sigma, y.sigma, x.max, y.max);
         }
-        q.prepare(
-            "INSERT INTO pantograph_contacts (pantograph_id, position, stiffness_N_per_m) VALUES "
-            "(?, 0, 0)");
-        q.addBindValue(id);
-        ok = ok && q.exec();
-        if (!ok) {
-            dbh.rollback();
-            throw InputError("linkage --save: the pantograph \"" + p.name +
-                             "\" cannot be saved (it may exist already).");
-        }
-        dbh.commit();
     }
     if (a.flag("--json")) {
         const QJsonObject o{{"linkage", db::linkageToJson(l)},
+                            {"comparison", comparison},
                             {"height_m", height},
                             {"alpha0_rad", alpha0},
                             {"curve", curve},

@@ -28,7 +28,7 @@ const char* kUsage =
     "  bench    [--indica] [--json]\n"
     "           real-time factor of the EN 50318 reference run per integrator; --indica: the\n"
     "           paper's test battery (Table 2) and the cost against spans and pantographs\n"
-    "  linkage  <file.json | --example> [--height h] [--json] [--save --db FILE]\n"
+    "  linkage  <file.json | --example> [--height h] [--compare] [--json] [--save --db FILE]\n"
     "           the four-bar frame and its equivalent two-mass pantograph\n"
     "  catalogue init --db FILE | list --table T [--json] | report [--table T] [--out DIR]\n"
     "           | export --case NAME --out FILE.json | import FILE.json   [--db FILE]\n"

@@ -87,6 +87,13 @@ class CentralDifference final : public TimeIntegrator {
                 ++m_slack;
             }
         }
+        // A linkage frame's nonlinear force, from the current state (explicit).
+        const std::vector<int> dofs = m_sys->stateForceDofs();
+        if (!dofs.empty()) {
+            m_sys->stateForces(s.u, s.v, s.a, m_fs);
+            for (std::size_t i = 0; i < dofs.size(); ++i)
+                m_fnl[dofs[i]] -= m_fs[i];
+        }
         out.assign(m_contacts.size(), 0.0);
         m_lagrange.clear();
         m_lagrangeSlot.clear();
@@ -122,7 +129,7 @@ class CentralDifference final : public TimeIntegrator {
     std::vector<NonlinearElement> m_contacts, m_lagrange;
     std::vector<int> m_lagrangeSlot;
     std::vector<char> m_active;
-    std::vector<double> m_x, m_forces;
+    std::vector<double> m_x, m_forces, m_fs;
     int m_nDroppers = 0, m_slack = 0;
 };
 

@@ -54,6 +54,17 @@ class Newmark final : public TimeIntegrator {
         m_elements.insert(m_elements.end(), m_contacts.begin(), m_contacts.end());
         m_fnl = Vector::Zero(sys.size());
         m_rhs.resize(sys.size());
+        m_stateDofs = sys.stateForceDofs();
+        m_z.clear();
+        for (int d : m_stateDofs) {
+            Vector z = Vector::Zero(sys.size());
+            z[d] = 1.0;
+            m_factor.solveInPlace(z);
+            m_z.push_back(std::move(z));
+        }
+        if (!m_stateDofs.empty())
+            sys.stateForces(s.u, s.v, s.a, m_fs);
+        m_fsPrev = m_fs;
     }
 
     void step(State& s, const ContactProvider& contacts, std::vector<double>& forces) override {
@@ -91,7 +102,11 @@ class Newmark final : public TimeIntegrator {
     void finishStep(State& s, const ContactProvider& contacts, std::vector<double>& forces) {
         contacts(s.t + m_dt, m_contacts);
         std::copy(m_contacts.begin(), m_contacts.end(), m_elements.begin() + m_nDroppers);
-        m_solver.solve(m_elements, m_rhs, m_active, m_x);
+        if (m_stateDofs.empty()) {
+            m_solver.solve(m_elements, m_rhs, m_active, m_x);
+        } else {
+            solveWithStateForces(s);
+        }
 
         // F_nl at t + dt (kept for HHT's α term).
         if (m_alpha != 0.0) {
@@ -106,6 +121,37 @@ class Newmark final : public TimeIntegrator {
         s.u.swap(m_rhs);
         s.t += m_dt;
         forces.assign(m_x.begin() + m_nDroppers, m_x.end());
+    }
+
+    // State-dependent forces (a linkage frame's nonlinear part) at t + dt: a fixed-point
+    // iteration on their values, each round the linear solution plus their influence columns
+    // and the active set again — no new factorization, no new solve.
+    void solveWithStateForces(const State& s) {
+        const double w = 1.0 + m_alpha;
+        m_base = m_rhs;
+        std::vector<double> next;
+        for (int it = 0; it < 50; ++it) {
+            m_rhs = m_base;
+            for (std::size_t i = 0; i < m_stateDofs.size(); ++i)
+                m_rhs.noalias() += (w * m_fs[i] - m_alpha * m_fsPrev[i]) * m_z[i];
+            m_solver.solve(m_elements, m_rhs, m_active, m_x);
+            m_aNew = c0 * (m_rhs - s.u) - c1 * s.v - c2 * s.a;
+            m_vNew = s.v + m_dt * ((1.0 - m_gamma) * s.a + m_gamma * m_aNew);
+            m_sys->stateForces(m_rhs, m_vNew, m_aNew, next);
+            double change = 0.0, size = 1.0;
+            for (std::size_t i = 0; i < next.size(); ++i) {
+                change = std::max(change, std::abs(next[i] - m_fs[i]));
+                size = std::max(size, std::abs(next[i]));
+            }
+            m_fs = next;
+            if (change < 1e-9 * size) {
+                m_fsPrev = m_fs;
+                return;
+            }
+        }
+        throw RunError(
+            "the pantograph frame's nonlinear force did not settle in 50 rounds; reduce the time "
+            "step.");
     }
 
     std::string describe() const override {
@@ -159,7 +205,10 @@ class Newmark final : public TimeIntegrator {
     int m_nDroppers = 0;
     std::vector<char> m_active;
     std::vector<double> m_x;
-    Vector m_fnl, m_rhs, m_p, m_q, m_aNew;
+    Vector m_fnl, m_rhs, m_p, m_q, m_aNew, m_vNew, m_base;
+    std::vector<int> m_stateDofs;
+    std::vector<Vector> m_z;
+    std::vector<double> m_fs, m_fsPrev;
     bool m_fast = false;
     Vector m_ra, m_rb, m_gb, m_pq;
     SparseMatrix m_cExtra;
@@ -186,6 +235,27 @@ Vector staticEquilibrium(const SecondOrderSystem& sys, const ContactProvider& co
     std::vector<char> active;
     std::vector<double> x;
     solver.solve(el, u, active, x);
+    // A linkage frame's nonlinear static force: fixed point on its value.
+    const std::vector<int> dofs = sys.stateForceDofs();
+    if (!dofs.empty()) {
+        const Vector zero = Vector::Zero(sys.size());
+        std::vector<double> fs, next;
+        sys.stateForces(u, zero, zero, fs);
+        for (int it = 0; it < 100; ++it) {
+            Vector rhs = sys.load();
+            for (std::size_t i = 0; i < dofs.size(); ++i)
+                rhs[dofs[i]] += fs[i];
+            u = f.solve(rhs);
+            solver.solve(el, u, active, x);
+            sys.stateForces(u, zero, zero, next);
+            double change = 0.0;
+            for (std::size_t i = 0; i < next.size(); ++i)
+                change = std::max(change, std::abs(next[i] - fs[i]));
+            fs = next;
+            if (change < 1e-10)
+                break;
+        }
+    }
     if (contactForces)
         contactForces->assign(x.begin() + static_cast<long>(nd), x.end());
     return u;

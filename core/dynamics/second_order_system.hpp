@@ -32,6 +32,12 @@ class SecondOrderSystem {
     // When C = diag(α)·M + diag(β)·K + C_extra with α, β constant on blocks that M and K do not
     // couple (and C_extra on DOFs where α = β = 0), the implicit integrator needs only one
     // matrix-vector product per step. Fills the three and returns true; false otherwise.
+    // State-dependent external forces (the nonlinear part of a linkage pantograph's frame):
+    // f on the DOFs of stateForceDofs() as a function of the state at the same time. Empty when
+    // the system has none.
+    virtual std::vector<int> stateForceDofs() const { return {}; }
+    virtual void stateForces(const Vector& /*u*/, const Vector& /*v*/, const Vector& /*a*/,
+                             std::vector<double>& /*f*/) const {}
     virtual bool rayleighStructure(Vector& /*alpha*/, Vector& /*beta*/,
                                    SparseMatrix& /*extra*/) const {
         return false;

@@ -4,6 +4,8 @@
 
 #include "dynamics/pantograph_block.hpp"
 #include "fem/beam_element.hpp"
+#include "linkage/four_bar.hpp"
+#include "model/validation.hpp"
 
 namespace catenaria::dynamics {
 
@@ -92,6 +94,64 @@ System::System(const SimulationCase& c, const statics::LineStatics& st, MassMatr
     m_c.resize(m_size, m_size);
     m_c.setFromTriplets(ct.begin(), ct.end());
     m_datum = c.catenaries.front().support(0).contactHeight;
+    for (std::size_t p = 0; p < c.train.size(); ++p) {
+        const auto& t = c.train[p].type;
+        if (!t.linkage)
+            continue;
+        if (t.masses.size() != 2)
+            throw InputError("pantograph " + std::to_string(p + 1) +
+                             ": a linkage pantograph has two masses (head and frame).");
+        const auto s = linkage::solveFrame(*t.linkage, t.linkageAlpha0);
+        if (!s)
+            throw InputError("pantograph " + std::to_string(p + 1) +
+                             ": its linkage does not close at the working angle.");
+        FrameModel f;
+        f.pantograph = static_cast<int>(p);
+        f.dof = m_pantos[p].first + 1;
+        f.yD0 = linkage::inertiaAt(*t.linkage, *s).yD;
+        f.alpha = t.linkageAlpha0;
+        m_frames.push_back(f);
+    }
+}
+
+std::vector<int> System::stateForceDofs() const {
+    std::vector<int> d;
+    for (const auto& f : m_frames)
+        d.push_back(f.dof);
+    return d;
+}
+
+// The frame's nonlinear force minus its linearization (eq. 13 against eq. 14–15), on the frame
+// DOF y (y_D = y_D(α0) + y):  f = −[(I − m_D) ÿ + J ẏ² + (g/y_D′ + F − k_D y) + (c_O/y_D′² − c_D)
+// ẏ], g = k_O (α − α_k) − M_O, α from y_D(α) = y_D0 + y by Newton's method.
+void System::stateForces(const Vector& u, const Vector& v, const Vector& a,
+                         std::vector<double>& out) const {
+    out.assign(m_frames.size(), 0.0);
+    for (std::size_t i = 0; i < m_frames.size(); ++i) {
+        const FrameModel& f = m_frames[i];
+        const auto& t = m_case->train[f.pantograph].type;
+        const linkage::Linkage& l = *t.linkage;
+        const double target = f.yD0 + u[f.dof];
+        double alpha = f.alpha;
+        linkage::Inertia in;
+        for (int it = 0; it < 30; ++it) {
+            const auto s = linkage::solveFrame(l, alpha);
+            if (!s)
+                throw RunError("pantograph " + std::to_string(f.pantograph + 1) +
+                               ": its frame left the range where the linkage closes.");
+            in = linkage::inertiaAt(l, *s);
+            const double step = (in.yD - target) / in.dyD;
+            alpha -= step;
+            if (std::abs(step) < 1e-13)
+                break;
+        }
+        f.alpha = alpha;
+        const double y = u[f.dof], yd = v[f.dof], ydd = a[f.dof];
+        const double g = l.k_O * (alpha - l.alphaK) - l.M_O;
+        const double mD = t.masses[1], kD = t.stiffness[1], cD = t.damping[1], F = t.staticForce;
+        out[i] = -((in.I - mD) * ydd + in.J * yd * yd + (g / in.dyD + F - kD * y) +
+                   (l.c_O / (in.dyD * in.dyD) - cD) * yd);
+    }
 }
 
 void System::weights(int cat, double x, double zone, SparseVector& b, double& h) const {

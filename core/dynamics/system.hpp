@@ -37,6 +37,9 @@ class System final : public SecondOrderSystem {
     double rayleighAlpha() const override;
     double rayleighBeta() const override;
     bool rayleighStructure(Vector& alpha, Vector& beta, SparseMatrix& extra) const override;
+    std::vector<int> stateForceDofs() const override;
+    void stateForces(const Vector& u, const Vector& v, const Vector& a,
+                     std::vector<double>& f) const override;
     const std::vector<PantographDofs>& pantographs() const { return m_pantos; }
     int catenaryOffset(int cat) const { return m_catOffset[cat]; }
     const SimulationCase& simulationCase() const { return *m_case; }
@@ -72,6 +75,12 @@ class System final : public SecondOrderSystem {
     Vector m_lumped, m_f;
     std::vector<NonlinearElement> m_droppers;
     double m_datum = 0.0;
+    struct FrameModel {
+        int pantograph = 0, dof = 0;  // the lowest mass (the frame, y_D)
+        double yD0 = 0.0;             // m, y_D(α0): the frame DOF's zero
+        mutable double alpha = 0.0;   // last α found (the Newton start)
+    };
+    std::vector<FrameModel> m_frames;
 };
 
 }  // namespace catenaria::dynamics

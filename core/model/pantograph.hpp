@@ -4,10 +4,15 @@
 // designed height at the supports), where all springs are unstressed (assumption [A]).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace catenaria {
+
+namespace linkage {
+struct Linkage;
+}
 
 // A contact element of the head (eq. 16). With stiffness == 0 it is rigid (the head touches
 // the wire directly); with stiffness > 0 it is a massless spring between head and wire, which
@@ -26,6 +31,11 @@ struct PantographType {
     int aeroMass = 0;               // index of the mass that takes the aerodynamic force
     std::vector<ContactElement> contactElements{ContactElement{}};  // 1, or 2 for overlaps
     double contactZoneLength = 0.0;  // m, collector contact-zone length l (0 = point contact)
+    // Optional: the four-bar frame this pantograph was derived from (core/linkage). When set,
+    // masses/springs above are its equivalent model at the working angle `linkageAlpha0`, and the
+    // solver adds the frame's full nonlinear force (eq. 13) on the lowest mass.
+    std::shared_ptr<const linkage::Linkage> linkage;
+    double linkageAlpha0 = 0.0;  // rad
 };
 
 // A pantograph on the train: its type and its distance behind the first pantograph.

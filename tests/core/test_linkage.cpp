@@ -1,9 +1,12 @@
 // The four-bar pantograph frame (paper section 3).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
+#include "dynamics/simulation.hpp"
 #include "linkage/four_bar.hpp"
+#include "model/reference_cases.hpp"
 #include "model/validation.hpp"
 #include "support/approx.hpp"
 
@@ -146,5 +149,36 @@ TEST_CASE("the linearized lumped model reproduces the nonlinear frame for small 
         INFO("height " << height << " m: m_D " << e.m_D << " kg, k_D " << e.k_D << " N/m, F " << e.F
                        << " N; largest difference " << worst << " m of " << peak << " m");
         CHECK(worst < 0.01 * peak);
+    }
+}
+
+TEST_CASE("the nonlinear frame runs as a pantograph of the dynamic solver",
+          "[core][linkage][dynamics]") {
+    auto l = std::make_shared<Linkage>(exampleLinkage());
+    for (double height : {1.6, 1.9, 2.2}) {
+        const Equivalent e = equivalentAt(*l, alphaForHeight(*l, height));
+        SimulationCase c = en50318Case(250.0);
+        c.catenaries[0].spans.resize(4);
+        c.operation = {kmhToMs(250.0), 10.0, 230.0};
+        c.evaluation = {60.0, 180.0, 20.0, {60.0, 120.0, 180.0}};
+        c.solver.maxElementLength = 0.5;
+        c.solver.snapshotRate = 0.0;
+        c.train[0].type = lumpedPantograph(*l, e);
+        const auto linear = dynamics::runSimulation(c);
+        c.train[0].type.linkage = l;
+        c.train[0].type.linkageAlpha0 = e.alpha0;
+        const auto nonlinear = dynamics::runSimulation(c);
+        const auto &a = linear.pantographs[0].totalStats, &b = nonlinear.pantographs[0].totalStats;
+        INFO("height " << height << " m: linearized Fm " << a.mean << " σ " << a.sigma << " max "
+                       << a.max << "; nonlinear Fm " << b.mean << " σ " << b.sigma << " max "
+                       << b.max);
+        CHECK(test::near(b.mean, a.mean, 0.0, 0.02));
+        CHECK(test::near(b.sigma, a.sigma, 0.0, 0.10));
+        CHECK(std::abs(b.sigma - a.sigma) > 1e-6);  // the frame's nonlinearity is felt
+        // The start is the pressed equilibrium of the nonlinear frame too: its first step moves
+        // the force as the linearized model's does (no extra transient).
+        const auto& fl = linear.pantographs[0].totalForce;
+        const auto& fn = nonlinear.pantographs[0].totalForce;
+        CHECK(test::near(fn[1] - fn[0], fl[1] - fl[0], 0.05));
     }
 }

@@ -16,8 +16,10 @@
 #include <QTimer>
 #include <catch2/catch.hpp>
 
+#include "db/catalogue.hpp"
 #include "dynamics/simulation.hpp"
 #include "ui/case_editor.hpp"
+#include "ui/linkage_dialog.hpp"
 #include "ui/main_window.hpp"
 #include "ui/results_window.hpp"
 #include "ui/ui_test_support.hpp"
@@ -151,4 +153,30 @@ TEST_CASE("bad input is refused with its message and edits can be undone", "[ui]
     CHECK(child<QLabel>(w, "caseProblems")
               ->text()
               .contains("span 3, dropper 2: position 70 m is outside the span"));
+}
+
+TEST_CASE("the linkage study page draws the frame, plots I(alpha) and saves the pantograph",
+          "[ui][gui][linkage]") {
+    test::application();
+    QTemporaryDir dir;
+    QString error;
+    auto cat = db::Catalogue::open(dir.filePath("c.sqlite"), &error);
+    REQUIRE(cat);
+    ui::LinkageDialog d(cat.get());
+    d.show();
+    QApplication::processEvents();
+    CHECK(d.message().contains("frame m_D = 10.20 kg on k_D = 50.0 N/m, static force F = 120.0 N"));
+    CHECK(d.inertiaPlot()->graph(0)->dataCount() > 30);
+    CHECK(d.equivalentPlot()->graphCount() == 2);
+    test::saveScreenshot(d, "linkage_study");
+    // An impossible geometry gives its message, not a crash.
+    child<QDoubleSpinBox>(d, "linkage_d")->setValue(6.0);
+    CHECK(d.message().contains("does not close"));
+    child<QDoubleSpinBox>(d, "linkage_d")->setValue(0.35);
+    REQUIRE(d.savePantograph());
+    const auto rows = cat->list("pantographs", &error);
+    bool found = false;
+    for (const auto& r : *rows)
+        found |= r["name"].toString().startsWith("from linkage illustrative single-arm pantograph");
+    CHECK(found);
 }

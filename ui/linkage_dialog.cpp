@@ -1,0 +1,255 @@
+#include "ui/linkage_dialog.hpp"
+
+#include <qcustomplot.h>
+
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QLabel>
+#include <QPainter>
+#include <QPushButton>
+#include <QScrollArea>
+#include <cmath>
+#include <numbers>
+
+#include "db/catalogue.hpp"
+#include "db/linkage_json.hpp"
+#include "model/validation.hpp"
+
+namespace catenaria::ui {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct FieldDef {
+    const char* key;
+    const char* label;
+    double linkage::Linkage::*member;
+    double scale;  // shown value = member / scale (degrees for angles)
+    double lo, hi;
+};
+
+const FieldDef kFieldDefs[] = {
+    {"a", "a = OA [m]", &linkage::Linkage::a, 1, 0.01, 10},
+    {"b", "b = AB [m]", &linkage::Linkage::b, 1, 0.01, 10},
+    {"c", "c = BC [m]", &linkage::Linkage::c, 1, 0.01, 10},
+    {"d", "d = OC [m]", &linkage::Linkage::d, 1, 0.01, 10},
+    {"phi", "φ [deg]", &linkage::Linkage::phi, kDeg, -360, 360},
+    {"uG", "u_G [m]", &linkage::Linkage::uG, 1, -10, 10},
+    {"vG", "v_G [m]", &linkage::Linkage::vG, 1, -10, 10},
+    {"uD", "u_D [m]", &linkage::Linkage::uD, 1, -10, 10},
+    {"vD", "v_D [m]", &linkage::Linkage::vD, 1, -10, 10},
+    {"I_O", "I_O [kg·m²]", &linkage::Linkage::I_O, 1, 0, 1000},
+    {"I_C", "I_C [kg·m²]", &linkage::Linkage::I_C, 1, 0, 1000},
+    {"I_G", "I_G [kg·m²]", &linkage::Linkage::I_G, 1, 0, 1000},
+    {"m_B", "m_B [kg]", &linkage::Linkage::m_B, 1, 0, 1000},
+    {"k_O", "k_O [N·m/rad]", &linkage::Linkage::k_O, 1, 0, 1e5},
+    {"alphaK", "α_k [deg]", &linkage::Linkage::alphaK, kDeg, -360, 360},
+    {"M_O", "M_O [N·m]", &linkage::Linkage::M_O, 1, -1e5, 1e5},
+    {"m_E", "m_E [kg]", &linkage::Linkage::m_E, 1, 0.01, 1000},
+    {"k_E", "k_E [N/m]", &linkage::Linkage::k_E, 1, 1, 1e6},
+    {"alphaMin", "α min [deg]", &linkage::Linkage::alphaMin, kDeg, -360, 360},
+    {"alphaMax", "α max [deg]", &linkage::Linkage::alphaMax, kDeg, -360, 360},
+};
+
+}  // namespace
+
+void LinkageDrawing::paintEvent(QPaintEvent*) {
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.fillRect(rect(), Qt::white);
+    const auto s = linkage::solveFrame(m_l, m_alpha);
+    if (!s) {
+        p.drawText(rect(), Qt::AlignCenter, tr("The loop cannot close here."));
+        return;
+    }
+    const QPointF O(0, 0), A(m_l.a * std::cos(m_alpha), m_l.a * std::sin(m_alpha));
+    const QPointF C(m_l.d * std::cos(m_l.phi), m_l.d * std::sin(m_l.phi));
+    const QPointF B(A.x() + m_l.b * std::cos(s->beta), A.y() + m_l.b * std::sin(s->beta));
+    const auto dm = linkage::pointOnAB(m_l, *s, m_l.uD, m_l.vD);
+    const QPointF D(dm.x, dm.y);
+    // Fit the points.
+    double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+    for (QPointF q : {O, A, B, C, D})
+        x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x()), y0 = std::min(y0, q.y()),
+        y1 = std::max(y1, q.y());
+    const double scale = std::min((width() - 40) / std::max(0.1, x1 - x0),
+                                  (height() - 60) / std::max(0.1, y1 - y0 + 0.3));
+    auto P = [&](QPointF q) {
+        return QPointF(20 + (q.x() - x0) * scale, height() - 20 - (q.y() - y0) * scale);
+    };
+    p.setPen(QPen(QColor(120, 120, 120), 3));
+    p.drawLine(P(O), P(C));
+    p.setPen(QPen(QColor(31, 119, 180), 4));
+    p.drawLine(P(O), P(A));
+    p.setPen(QPen(QColor(214, 39, 40), 4));
+    p.drawLine(P(B), P(D));
+    p.setPen(QPen(QColor(44, 160, 44), 3));
+    p.drawLine(P(B), P(C));
+    p.setPen(QPen(Qt::black, 5));
+    p.drawLine(P(D) + QPointF(-25, -12), P(D) + QPointF(25, -12));
+    p.setPen(QPen(Qt::black, 1));
+    p.drawLine(P(D), P(D) + QPointF(0, -12));
+    for (auto [q, n] : {std::pair{O, "O"}, {A, "A"}, {B, "B"}, {C, "C"}, {D, "D"}}) {
+        p.setBrush(Qt::white);
+        p.drawEllipse(P(q), 4, 4);
+        p.drawText(P(q) + QPointF(6, -6), n);
+    }
+    p.drawText(QPointF(10, 16), tr("α = %1°, β = %2°, γ = %3°, y_D = %4 m")
+                                    .arg(m_alpha / kDeg, 0, 'f', 1)
+                                    .arg(s->beta / kDeg, 0, 'f', 1)
+                                    .arg(s->gamma / kDeg, 0, 'f', 1)
+                                    .arg(dm.y, 0, 'f', 3));
+}
+
+LinkageDialog::LinkageDialog(db::Catalogue* catalogue, QWidget* parent)
+    : QDialog(parent), m_catalogue(catalogue), m_base(linkage::exampleLinkage()) {
+    setWindowTitle(tr("Linkage study — the pantograph's four-bar frame"));
+    resize(1300, 800);
+    auto* grid = new QGridLayout(this);
+    auto* formHost = new QWidget;
+    auto* form = new QFormLayout(formHost);
+    for (const auto& f : kFieldDefs) {
+        auto* s = new QDoubleSpinBox;
+        s->setRange(f.lo, f.hi);
+        s->setDecimals(4);
+        s->setValue(m_base.*(f.member) / f.scale);
+        s->setObjectName(QString("linkage_%1").arg(f.key));
+        s->setKeyboardTracking(false);
+        form->addRow(tr(f.label), s);
+        m_fields[f.key] = s;
+        connect(s, &QDoubleSpinBox::valueChanged, this, &LinkageDialog::refresh);
+    }
+    m_height = new QDoubleSpinBox;
+    m_height->setObjectName("linkage_height");
+    m_height->setRange(0.1, 10);
+    m_height->setDecimals(3);
+    m_height->setValue(1.9);
+    m_height->setSuffix(" m");
+    form->addRow(tr("Working height y_D"), m_height);
+    connect(m_height, &QDoubleSpinBox::valueChanged, this, &LinkageDialog::refresh);
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(formHost);
+    scroll->setWidgetResizable(true);
+    grid->addWidget(scroll, 0, 0, 3, 1);
+    m_drawing = new LinkageDrawing;
+    grid->addWidget(m_drawing, 0, 1);
+    m_inertia = new QCustomPlot;
+    m_inertia->setObjectName("inertiaPlot");
+    grid->addWidget(m_inertia, 0, 2);
+    m_equivalent = new QCustomPlot;
+    m_equivalent->setObjectName("equivalentPlot");
+    grid->addWidget(m_equivalent, 1, 1, 1, 2);
+    m_result = new QLabel;
+    m_result->setObjectName("linkageResult");
+    m_result->setWordWrap(true);
+    grid->addWidget(m_result, 2, 1);
+    auto* save = new QPushButton(tr("Save the equivalent pantograph to the catalogue"));
+    save->setObjectName("saveLinkagePantograph");
+    grid->addWidget(save, 2, 2);
+    connect(save, &QPushButton::clicked, this, &LinkageDialog::savePantograph);
+    grid->setColumnStretch(1, 1);
+    grid->setColumnStretch(2, 1);
+    refresh();
+}
+
+linkage::Linkage LinkageDialog::currentLinkage() const {
+    linkage::Linkage l = m_base;
+    for (const auto& f : kFieldDefs)
+        l.*(f.member) = m_fields.at(f.key)->value() * f.scale;
+    return l;
+}
+
+QString LinkageDialog::message() const {
+    return m_result->text();
+}
+
+void LinkageDialog::refresh() {
+    const linkage::Linkage l = currentLinkage();
+    QVector<double> al, I, hs, mD, kD;
+    for (int i = 0; i <= 60; ++i) {
+        const double a = l.alphaMin + (l.alphaMax - l.alphaMin) * i / 60;
+        const auto s = linkage::solveFrame(l, a);
+        if (!s)
+            continue;
+        const auto in = linkage::inertiaAt(l, *s);
+        const auto e = linkage::equivalentAt(l, a);
+        al << a / kDeg;
+        I << in.I;
+        hs << in.yD;
+        mD << e.m_D;
+        kD << e.k_D;
+    }
+    m_inertia->clearGraphs();
+    m_inertia->addGraph()->setData(al, I);
+    m_inertia->graph(0)->setPen(QPen(QColor(31, 119, 180), 2));
+    m_inertia->xAxis->setLabel(tr("α [deg]"));
+    m_inertia->yAxis->setLabel(tr("I(α) [kg] (eq. 10)"));
+    m_inertia->rescaleAxes();
+    m_inertia->replot();
+    m_equivalent->clearGraphs();
+    m_equivalent->addGraph()->setData(hs, mD);
+    m_equivalent->graph(0)->setName(tr("m_D [kg]"));
+    m_equivalent->graph(0)->setPen(QPen(QColor(214, 39, 40), 2));
+    m_equivalent->addGraph(m_equivalent->xAxis, m_equivalent->yAxis2)->setData(hs, kD);
+    m_equivalent->graph(1)->setName(tr("k_D [N/m]"));
+    m_equivalent->graph(1)->setPen(QPen(QColor(44, 160, 44), 2));
+    m_equivalent->yAxis2->setVisible(true);
+    m_equivalent->xAxis->setLabel(tr("working height y_D [m]"));
+    m_equivalent->yAxis->setLabel(tr("equivalent frame mass m_D [kg]"));
+    m_equivalent->yAxis2->setLabel(tr("equivalent frame stiffness k_D [N/m]"));
+    m_equivalent->legend->setVisible(true);
+    m_equivalent->rescaleAxes();
+    m_equivalent->replot();
+    QStringList problems;
+    for (const auto& p : linkage::validateLinkage(l))
+        problems << QString::fromStdString(p);
+    try {
+        if (!problems.isEmpty())
+            throw InputError(problems.join(" ").toStdString());
+        const double a0 = linkage::alphaForHeight(l, m_height->value());
+        const auto e = linkage::equivalentAt(l, a0);
+        m_drawing->set(l, a0);
+        m_result->setStyleSheet(QString());
+        m_result->setText(
+            tr("At %1 m (α0 = %2°): frame m_D = %3 kg on k_D = %4 N/m, static force F = %5 N; head "
+               "%6 kg on "
+               "%7 N/m.%8")
+                .arg(m_height->value(), 0, 'f', 3)
+                .arg(a0 / kDeg, 0, 'f', 2)
+                .arg(e.m_D, 0, 'f', 2)
+                .arg(e.k_D, 0, 'f', 1)
+                .arg(e.F, 0, 'f', 1)
+                .arg(l.m_E)
+                .arg(l.k_E)
+                .arg(e.k_D > 0 ? QString()
+                               : tr(" k_D ≤ 0: the lumped model is unstable at this height.")));
+    } catch (const std::exception& ex) {
+        m_drawing->set(l, 0.5 * (l.alphaMin + l.alphaMax));
+        m_result->setStyleSheet("color: #b00020;");
+        m_result->setText(QString::fromUtf8(ex.what()));
+    }
+}
+
+bool LinkageDialog::savePantograph() {
+    const linkage::Linkage l = currentLinkage();
+    QString error;
+    try {
+        const auto e = linkage::equivalentAt(l, linkage::alphaForHeight(l, m_height->value()));
+        if (!m_catalogue)
+            throw InputError("no catalogue is open.");
+        if (!m_catalogue->saveDerivedPantograph(
+                QString::fromStdString(l.name), db::linkageToJson(l),
+                tr("entered in the linkage study"), linkage::lumpedPantograph(l, e),
+                m_height->value(), &error))
+            throw InputError(error.toStdString());
+        m_result->setText(m_result->text() + tr(" Saved."));
+        return true;
+    } catch (const std::exception& ex) {
+        m_result->setStyleSheet("color: #b00020;");
+        m_result->setText(QString::fromUtf8(ex.what()));
+        return false;
+    }
+}
+
+}  // namespace catenaria::ui
