@@ -709,6 +709,27 @@ std::optional<SimulationCase> Catalogue::loadCase(const QString& name, QString* 
     }
 }
 
+std::optional<PantographType> Catalogue::loadPantograph(const QString& name, QString* error) {
+    try {
+        const QVariant id = scalar(m_db, "SELECT id FROM pantographs WHERE name = ?", {name});
+        if (!id.isValid())
+            throw DbError{QObject::tr("there is no pantograph \"%1\" in the catalogue.").arg(name)};
+        return readPantograph(m_db, id.toLongLong());
+    } catch (const DbError& e) {
+        fail(error, e.message);
+        return std::nullopt;
+    }
+}
+
+QStringList Catalogue::pantographNames() {
+    QStringList names;
+    QSqlQuery q(m_db);
+    q.exec("SELECT name FROM pantographs ORDER BY name");
+    while (q.next())
+        names << q.value(0).toString();
+    return names;
+}
+
 QStringList Catalogue::caseNames() {
     QStringList names;
     QSqlQuery q(m_db);

@@ -49,6 +49,9 @@ class Catalogue {
     bool saveCase(const SimulationCase& c, QString* error);
     std::optional<SimulationCase> loadCase(const QString& name, QString* error);
     QStringList caseNames();
+    // A pantograph of the catalogue by name, and the names of all of them.
+    std::optional<PantographType> loadPantograph(const QString& name, QString* error);
+    QStringList pantographNames();
     // Deletes the named row of a component table or a case; refused with a message when the
     // component is in use.
     bool remove(const QString& table, const QString& name, QString* error);

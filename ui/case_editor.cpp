@@ -203,6 +203,28 @@ QWidget* CaseEditor::buildPantographs() {
                                          tr("static force [N]")});
     m_pantos->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
     v->addWidget(m_pantos);
+    auto* pick = new QHBoxLayout;
+    m_pantoPicker = new QComboBox;
+    m_pantoPicker->setObjectName("pantographPicker");
+    auto* use = new QPushButton(tr("Use for the selected pantograph"));
+    use->setObjectName("usePantograph");
+    pick->addWidget(new QLabel(tr("From the catalogue:")));
+    pick->addWidget(m_pantoPicker, 1);
+    pick->addWidget(use);
+    v->addLayout(pick);
+    connect(use, &QPushButton::clicked, this, [this] {
+        if (!m_pantoSource)
+            return;
+        const auto p = m_pantoSource(m_pantoPicker->currentText());
+        if (!p)
+            return;
+        const int row = std::max(0, m_pantos->currentRow());
+        commit([&](SimulationCase& c) {
+            if (row < static_cast<int>(c.train.size()))
+                c.train[row].type = *p;
+        });
+        fillPantographs();
+    });
     auto* add = new QPushButton(tr("Add a pantograph like the last one"));
     auto* remove = new QPushButton(tr("Remove the last pantograph"));
     auto* row = new QHBoxLayout;
@@ -299,6 +321,8 @@ QWidget* CaseEditor::buildSolver() {
     m_kc = spin(1, 1e7, 0, " N/m", "contactStiffness");
     m_hht = spin(-0.3333, 0, 3, "", "hhtAlpha");
     m_snapshots = spin(0, 200, 1, " per s", "snapshotRate");
+    m_output = spin(0, 1000, 3, " ms", "outputInterval");
+    m_output->setSpecialValueText(tr("every step"));
     f->addRow(tr("Integrator"), m_integrator);
     f->addRow(tr("Maximum element length"), m_element);
     f->addRow(tr("Time step"), m_step);
@@ -307,6 +331,10 @@ QWidget* CaseEditor::buildSolver() {
     f->addRow(tr("Penalty stiffness"), m_kc);
     f->addRow(tr("HHT α (0 = average acceleration)"), m_hht);
     f->addRow(tr("Wire snapshots (animation)"), m_snapshots);
+    f->addRow(tr("Output sampling of heights and uplifts"), m_output);
+    connect(m_output, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        commit([&](SimulationCase& c) { c.solver.outputInterval = v * 1e-3; });
+    });
     connect(m_integrator, &QComboBox::currentIndexChanged, this, [this](int i) {
         commit([&](SimulationCase& c) {
             c.solver.integrator = i == 1 ? Integrator::Explicit : Integrator::Implicit;
@@ -362,6 +390,12 @@ QWidget* CaseEditor::buildEvaluation() {
     return w;
 }
 
+void CaseEditor::setPantographCatalogue(const QStringList& names, PantographSource source) {
+    m_pantoPicker->clear();
+    m_pantoPicker->addItems(names);
+    m_pantoSource = std::move(source);
+}
+
 void CaseEditor::setCase(const SimulationCase& c) {
     m_case = c;
     m_loading = true;
@@ -399,6 +433,7 @@ void CaseEditor::load() {
     m_kc->setValue(c.solver.contactStiffness);
     m_hht->setValue(c.solver.hhtAlpha);
     m_snapshots->setValue(c.solver.snapshotRate);
+    m_output->setValue(c.solver.outputInterval * 1e3);
     m_winStart->setValue(c.evaluation.windowStart);
     m_winEnd->setValue(c.evaluation.windowEnd);
     m_filter->setValue(c.evaluation.filterCutoff);

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <QWidget>
+#include <functional>
+#include <optional>
 
 #include "model/simulation_case.hpp"
 
@@ -30,6 +32,9 @@ class CaseEditor : public QWidget {
     // Problems of the current case (empty when it can be run).
     QStringList problems() const;
     QTabWidget* tabs() const { return m_tabs; }
+    // Where the Pantographs page picks catalogue pantographs from.
+    using PantographSource = std::function<std::optional<PantographType>(const QString&)>;
+    void setPantographCatalogue(const QStringList& names, PantographSource source);
 
   signals:
     void edited(const catenaria::SimulationCase& before);
@@ -60,10 +65,12 @@ class CaseEditor : public QWidget {
     QTableWidget* m_spans = nullptr;
     LineElevationView* m_elevation = nullptr;
     QTableWidget* m_pantos = nullptr;
+    QComboBox* m_pantoPicker = nullptr;
+    PantographSource m_pantoSource;
     QDoubleSpinBox *m_speed = nullptr, *m_start = nullptr, *m_end = nullptr;
     QComboBox *m_integrator = nullptr, *m_contact = nullptr;
     QDoubleSpinBox *m_element = nullptr, *m_step = nullptr, *m_kc = nullptr, *m_hht = nullptr,
-                   *m_snapshots = nullptr;
+                   *m_snapshots = nullptr, *m_output = nullptr;
     QLabel* m_stable = nullptr;
     QDoubleSpinBox *m_winStart = nullptr, *m_winEnd = nullptr, *m_filter = nullptr;
 };

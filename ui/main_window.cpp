@@ -20,6 +20,8 @@
 #include <QSortFilterProxyModel>
 #include <QSqlError>
 #include <QSqlQuery>
+#include <QSqlRelationalDelegate>
+#include <QSqlRelationalTableModel>
 #include <QSqlTableModel>
 #include <QStandardItemModel>
 #include <QStatusBar>
@@ -33,6 +35,7 @@
 #include "model/reference_cases.hpp"
 #include "ui/case_editor.hpp"
 #include "ui/catalogue_report_pdf.hpp"
+#include "ui/language.hpp"
 #include "ui/linkage_dialog.hpp"
 #include "ui/report_pdf.hpp"
 #include "ui/results_window.hpp"
@@ -224,6 +227,13 @@ void MainWindow::buildMenus() {
     tools->addAction(tr("&Back up the catalogue…"), this, &MainWindow::backupDatabase);
     tools->addAction(tr("C&ompact the catalogue"), this, &MainWindow::compactDatabase);
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QMenu* language = help->addMenu(tr("&Language"));
+    for (auto [code, label] :
+         {std::pair{QString("en"), QString("English")}, {QString("es"), QString("Español")}})
+        language->addAction(label, this, [this, code] {
+            setSettingsLanguage(code);
+            say(tr("The language changes when Catenaria starts again."));
+        });
     help->addAction(tr("&About Catenaria"), this, &MainWindow::showAbout);
     QToolBar* tb = addToolBar(tr("Main"));
     tb->setObjectName("mainToolBar");
@@ -382,28 +392,49 @@ void MainWindow::showCatalogueTable(const QString& table) {
         return;
     QDialog d(this);
     d.setWindowTitle(tr("Catalogue — %1").arg(table));
-    d.resize(1000, 500);
+    d.resize(1100, 560);
     auto* v = new QVBoxLayout(&d);
-    auto* model = new QSqlTableModel(&d, m_catalogue->database());
+    // Relational fields (material, wires, linkage) are pickers of the rows they refer to.
+    auto* model = new QSqlRelationalTableModel(&d, m_catalogue->database());
     model->setTable(table);
+    model->setJoinMode(QSqlRelationalTableModel::LeftJoin);
+    auto relate = [&](const char* column, const char* other) {
+        const int i = model->fieldIndex(column);
+        if (i >= 0)
+            model->setRelation(i, QSqlRelation(other, "id", "name"));
+    };
+    relate("material_id", "materials");
+    relate("contact_wire_id", "wire_types");
+    relate("messenger_wire_id", "wire_types");
+    relate("linkage_id", "linkages");
+    relate("catenary1_id", "catenaries");
+    relate("catenary2_id", "catenaries");
     model->setEditStrategy(QSqlTableModel::OnManualSubmit);
     model->select();
     auto* view = new QTableView;
+    view->setObjectName("catalogueTable");
     view->setModel(model);
+    view->setItemDelegate(new QSqlRelationalDelegate(view));
+    view->setSelectionBehavior(QAbstractItemView::SelectRows);
     v->addWidget(view);
     auto* message = new QLabel;
+    message->setObjectName("catalogueMessage");
+    message->setWordWrap(true);
     message->setStyleSheet("color: #b00020;");
     v->addWidget(message);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Save | QDialogButtonBox::Close);
+    auto* add = buttons->addButton(tr("New row"), QDialogButtonBox::ActionRole);
     auto* del = buttons->addButton(tr("Delete the selected row"), QDialogButtonBox::ActionRole);
     v->addWidget(buttons);
     connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
+    connect(add, &QPushButton::clicked, &d, [&] { model->insertRow(model->rowCount()); });
     connect(buttons->button(QDialogButtonBox::Save), &QPushButton::clicked, &d, [&] {
+        // The database's CHECK constraints and foreign keys validate; their message is shown.
         if (!model->submitAll()) {
-            message->setText(tr("Not saved: %1").arg(model->lastError().text()));
+            message->setText(tr("Not saved: %1").arg(model->lastError().databaseText()));
             model->revertAll();
         } else {
-            message->clear();
+            message->setText(QString());
         }
     });
     connect(del, &QPushButton::clicked, &d, [&] {

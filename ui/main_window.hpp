@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "db/catalogue.hpp"
+#include "dynamics/simulation.hpp"
 #include "model/simulation_case.hpp"
 
 class QListWidget;
@@ -78,6 +79,9 @@ class MainWindow : public QMainWindow {
     QMenu* m_recent = nullptr;
     bool m_modified = false;
     QString m_lastMessage;
+    std::shared_ptr<const dynamics::SimulationResult>
+        m_previous;  // overlaid on the next run of the same case
+    std::string m_previousCase;
 };
 
 }  // namespace catenaria::ui

@@ -2,6 +2,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 
+#include "ui/language.hpp"
 #include "ui/main_window.hpp"
 
 int main(int argc, char** argv) {
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
     parser.addHelpOption();
     parser.addOption({"db", QApplication::translate("main", "The catalogue file to use."), "FILE"});
     parser.process(app);
+    catenaria::ui::installLanguage(app, catenaria::ui::settingsLanguage());
     catenaria::ui::MainWindow w(parser.value("db"));
     w.show();
     return QApplication::exec();

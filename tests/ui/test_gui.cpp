@@ -19,6 +19,7 @@
 #include "db/catalogue.hpp"
 #include "dynamics/simulation.hpp"
 #include "ui/case_editor.hpp"
+#include "ui/language.hpp"
 #include "ui/linkage_dialog.hpp"
 #include "ui/main_window.hpp"
 #include "ui/results_window.hpp"
@@ -179,4 +180,22 @@ TEST_CASE("the linkage study page draws the frame, plots I(alpha) and saves the 
     for (const auto& r : *rows)
         found |= r["name"].toString().startsWith("from linkage illustrative single-arm pantograph");
     CHECK(found);
+}
+
+TEST_CASE("the interface speaks Spanish when asked", "[ui][gui][language]") {
+    auto& app = test::application();
+    REQUIRE(ui::installLanguage(app, "es"));
+    {
+        QTemporaryDir dir;
+        ui::MainWindow w(dir.filePath("catalogue.sqlite"));
+        w.show();
+        QStringList menus;
+        for (QAction* a : w.menuBar()->actions())
+            menus << a->text().remove('&');
+        CHECK(menus ==
+              QStringList({"Archivo", "Edición", "Catálogo", "Informes", "Utilidades", "Ayuda"}));
+        CHECK(w.editor()->tabs()->tabText(1) == "Línea");
+        test::saveScreenshot(w, "main_window_es");
+    }
+    REQUIRE(ui::installLanguage(app, "en"));
 }

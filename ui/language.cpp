@@ -1,0 +1,38 @@
+#include "ui/language.hpp"
+
+#include <QCoreApplication>
+#include <QLocale>
+#include <QSettings>
+#include <QTranslator>
+
+namespace catenaria::ui {
+
+bool installLanguage(QCoreApplication& app, const QString& code) {
+    static QTranslator* current = nullptr;
+    if (current) {
+        QCoreApplication::removeTranslator(current);
+        delete current;
+        current = nullptr;
+    }
+    if (code != "es")
+        return true;
+    auto* t = new QTranslator(&app);
+    if (!t->load(":/translations/catenaria_es.qm")) {
+        delete t;
+        return false;
+    }
+    QCoreApplication::installTranslator(t);
+    current = t;
+    return true;
+}
+
+QString settingsLanguage() {
+    const QString fallback = QLocale::system().language() == QLocale::Spanish ? "es" : "en";
+    return QSettings().value("language", fallback).toString();
+}
+
+void setSettingsLanguage(const QString& code) {
+    QSettings().setValue("language", code);
+}
+
+}  // namespace catenaria::ui
