@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 """Fills resources/translations/catenaria_es.ts with the Spanish texts below. Refresh with:
+  rm resources/translations/catenaria_es.ts
   /usr/lib/qt6/bin/lupdate ui/*.cpp ui/*.hpp -ts resources/translations/catenaria_es.ts
   scripts/translations_es.py resources/translations/catenaria_es.ts
 Strings not listed stay untranslated and show in English."""

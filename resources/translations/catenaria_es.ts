@@ -6,7 +6,7 @@
     <message>
         <location filename="../../ui/results_window.cpp" line="54"/>
         <source>No wire snapshots in this result (snapshot rate 0).</source>
-        <translation type="unfinished">Este resultado no tiene instantáneas de los hilos (frecuencia 0).</translation>
+        <translation>Este resultado no tiene instantáneas de los hilos (frecuencia 0).</translation>
     </message>
 </context>
 <context>
@@ -14,292 +14,292 @@
     <message>
         <location filename="../../ui/case_editor.cpp" line="61"/>
         <source>General</source>
-        <translation type="unfinished">General</translation>
+        <translation>General</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="62"/>
         <source>Line</source>
-        <translation type="unfinished">Línea</translation>
+        <translation>Línea</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="63"/>
         <source>Pantographs</source>
-        <translation type="unfinished">Pantógrafos</translation>
+        <translation>Pantógrafos</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="64"/>
         <source>Operation</source>
-        <translation type="unfinished">Explotación</translation>
+        <translation>Explotación</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="65"/>
         <source>Solver</source>
-        <translation type="unfinished">Cálculo</translation>
+        <translation>Cálculo</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="66"/>
         <source>Evaluation</source>
-        <translation type="unfinished">Evaluación</translation>
+        <translation>Evaluación</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="83"/>
         <source>A description good enough to find this calculation again.</source>
-        <translation type="unfinished">Una descripción que permita volver a encontrar este cálculo.</translation>
+        <translation>Una descripción que permita volver a encontrar este cálculo.</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="84"/>
         <source>Name</source>
-        <translation type="unfinished">Nombre</translation>
+        <translation>Nombre</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="85"/>
         <source>Description</source>
-        <translation type="unfinished">Descripción</translation>
+        <translation>Descripción</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="107"/>
         <source>Catenary</source>
-        <translation type="unfinished">Catenaria</translation>
+        <translation>Catenaria</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="108"/>
         <source>Contact wire tension</source>
-        <translation type="unfinished">Tensión del hilo de contacto</translation>
+        <translation>Tensión del hilo de contacto</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="109"/>
         <source>Messenger wire tension</source>
-        <translation type="unfinished">Tensión del sustentador</translation>
+        <translation>Tensión del sustentador</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="110"/>
         <source>Rayleigh α</source>
-        <translation type="unfinished">Rayleigh α</translation>
+        <translation>Rayleigh α</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="111"/>
         <source>Rayleigh β</source>
-        <translation type="unfinished">Rayleigh β</translation>
+        <translation>Rayleigh β</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="116"/>
         <source>length [m]</source>
-        <translation type="unfinished">longitud [m]</translation>
+        <translation>longitud [m]</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="116"/>
         <source>CW height [m]</source>
-        <translation type="unfinished">altura HC [m]</translation>
+        <translation>altura HC [m]</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="116"/>
         <source>encumbrance [m]</source>
-        <translation type="unfinished">altura de catenaria [m]</translation>
+        <translation>altura de catenaria [m]</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="116"/>
         <source>pre-sag [m]</source>
-        <translation type="unfinished">flecha previa [m]</translation>
+        <translation>flecha previa [m]</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="117"/>
         <source>droppers: positions [m]</source>
-        <translation type="unfinished">péndolas: posiciones [m]</translation>
+        <translation>péndolas: posiciones [m]</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="117"/>
         <source>steady arm: mass [kg], stiffness [N/m]</source>
-        <translation type="unfinished">brazo de atirantado: masa [kg], rigidez [N/m]</translation>
+        <translation>brazo de atirantado: masa [kg], rigidez [N/m]</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="118"/>
         <source>messenger support [N/m]</source>
-        <translation type="unfinished">apoyo del sustentador [N/m]</translation>
+        <translation>apoyo del sustentador [N/m]</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="185"/>
-        <location filename="../../ui/case_editor.cpp" line="462"/>
+        <location filename="../../ui/case_editor.cpp" line="466"/>
         <source>fixed</source>
-        <translation type="unfinished">fijo</translation>
+        <translation>fijo</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="201"/>
         <source>pantograph</source>
-        <translation type="unfinished">pantógrafo</translation>
+        <translation>pantógrafo</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="201"/>
         <source>offset [m]</source>
-        <translation type="unfinished">distancia [m]</translation>
+        <translation>distancia [m]</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="201"/>
         <source>masses [kg]</source>
-        <translation type="unfinished">masas [kg]</translation>
+        <translation>masas [kg]</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="202"/>
         <source>springs [N/m]</source>
-        <translation type="unfinished">muelles [N/m]</translation>
+        <translation>muelles [N/m]</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="202"/>
         <source>dampers [N·s/m]</source>
-        <translation type="unfinished">amortiguadores [N·s/m]</translation>
+        <translation>amortiguadores [N·s/m]</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="203"/>
         <source>static force [N]</source>
-        <translation type="unfinished">fuerza estática [N]</translation>
+        <translation>fuerza estática [N]</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="209"/>
         <source>Use for the selected pantograph</source>
-        <translation type="unfinished">Usar para el pantógrafo seleccionado</translation>
+        <translation>Usar para el pantógrafo seleccionado</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="211"/>
         <source>From the catalogue:</source>
-        <translation type="unfinished">Del catálogo:</translation>
+        <translation>Del catálogo:</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="225"/>
+        <location filename="../../ui/case_editor.cpp" line="228"/>
         <source>Add a pantograph like the last one</source>
-        <translation type="unfinished">Añadir un pantógrafo como el último</translation>
+        <translation>Añadir un pantógrafo como el último</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="226"/>
+        <location filename="../../ui/case_editor.cpp" line="229"/>
         <source>Remove the last pantograph</source>
-        <translation type="unfinished">Quitar el último pantógrafo</translation>
+        <translation>Quitar el último pantógrafo</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="288"/>
+        <location filename="../../ui/case_editor.cpp" line="291"/>
         <source>Speed</source>
-        <translation type="unfinished">Velocidad</translation>
+        <translation>Velocidad</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="289"/>
+        <location filename="../../ui/case_editor.cpp" line="292"/>
         <source>Leading pantograph from</source>
-        <translation type="unfinished">Pantógrafo delantero desde</translation>
+        <translation>Pantógrafo delantero desde</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="290"/>
-        <location filename="../../ui/case_editor.cpp" line="377"/>
+        <location filename="../../ui/case_editor.cpp" line="293"/>
+        <location filename="../../ui/case_editor.cpp" line="381"/>
         <source>to</source>
-        <translation type="unfinished">hasta</translation>
-    </message>
-    <message>
-        <location filename="../../ui/case_editor.cpp" line="307"/>
-        <source>implicit (Newmark / HHT-α)</source>
-        <translation type="unfinished">implícito (Newmark / HHT-α)</translation>
-    </message>
-    <message>
-        <location filename="../../ui/case_editor.cpp" line="307"/>
-        <source>explicit (central differences)</source>
-        <translation type="unfinished">explícito (diferencias centrales)</translation>
+        <translation>hasta</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="310"/>
-        <source>automatic (0.9 × stable step)</source>
-        <translation type="unfinished">automático (0,9 × paso estable)</translation>
+        <source>implicit (Newmark / HHT-α)</source>
+        <translation>implícito (Newmark / HHT-α)</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="311"/>
-        <source>stable step of the explicit integrator: not computed</source>
-        <translation type="unfinished">paso estable del integrador explícito: sin calcular</translation>
+        <location filename="../../ui/case_editor.cpp" line="310"/>
+        <source>explicit (central differences)</source>
+        <translation>explícito (diferencias centrales)</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="313"/>
+        <source>automatic (0.9 × stable step)</source>
+        <translation>automático (0,9 × paso estable)</translation>
+    </message>
+    <message>
+        <location filename="../../ui/case_editor.cpp" line="314"/>
+        <source>stable step of the explicit integrator: not computed</source>
+        <translation>paso estable del integrador explícito: sin calcular</translation>
+    </message>
+    <message>
+        <location filename="../../ui/case_editor.cpp" line="316"/>
         <source>Compute the stable step</source>
-        <translation type="unfinished">Calcular el paso estable</translation>
+        <translation>Calcular el paso estable</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="317"/>
+        <location filename="../../ui/case_editor.cpp" line="320"/>
         <source>penalty</source>
-        <translation type="unfinished">penalización</translation>
+        <translation>penalización</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="317"/>
+        <location filename="../../ui/case_editor.cpp" line="320"/>
         <source>Lagrange multipliers</source>
-        <translation type="unfinished">multiplicadores de Lagrange</translation>
-    </message>
-    <message>
-        <location filename="../../ui/case_editor.cpp" line="322"/>
-        <source>every step</source>
-        <translation type="unfinished">cada paso</translation>
-    </message>
-    <message>
-        <location filename="../../ui/case_editor.cpp" line="323"/>
-        <source>Integrator</source>
-        <translation type="unfinished">Integrador</translation>
-    </message>
-    <message>
-        <location filename="../../ui/case_editor.cpp" line="324"/>
-        <source>Maximum element length</source>
-        <translation type="unfinished">Longitud máxima de elemento</translation>
+        <translation>multiplicadores de Lagrange</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="325"/>
-        <source>Time step</source>
-        <translation type="unfinished">Paso de tiempo</translation>
+        <source>every step</source>
+        <translation>cada paso</translation>
+    </message>
+    <message>
+        <location filename="../../ui/case_editor.cpp" line="326"/>
+        <source>Integrator</source>
+        <translation>Integrador</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="327"/>
-        <source>Contact</source>
-        <translation type="unfinished">Contacto</translation>
+        <source>Maximum element length</source>
+        <translation>Longitud máxima de elemento</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="328"/>
-        <source>Penalty stiffness</source>
-        <translation type="unfinished">Rigidez de penalización</translation>
-    </message>
-    <message>
-        <location filename="../../ui/case_editor.cpp" line="329"/>
-        <source>HHT α (0 = average acceleration)</source>
-        <translation type="unfinished">HHT α (0 = aceleración media)</translation>
+        <source>Time step</source>
+        <translation>Paso de tiempo</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="330"/>
-        <source>Wire snapshots (animation)</source>
-        <translation type="unfinished">Instantáneas de los hilos (animación)</translation>
+        <source>Contact</source>
+        <translation>Contacto</translation>
     </message>
     <message>
         <location filename="../../ui/case_editor.cpp" line="331"/>
+        <source>Penalty stiffness</source>
+        <translation>Rigidez de penalización</translation>
+    </message>
+    <message>
+        <location filename="../../ui/case_editor.cpp" line="332"/>
+        <source>HHT α (0 = average acceleration)</source>
+        <translation>HHT α (0 = aceleración media)</translation>
+    </message>
+    <message>
+        <location filename="../../ui/case_editor.cpp" line="333"/>
+        <source>Wire snapshots (animation)</source>
+        <translation>Instantáneas de los hilos (animación)</translation>
+    </message>
+    <message>
+        <location filename="../../ui/case_editor.cpp" line="334"/>
         <source>Output sampling of heights and uplifts</source>
-        <translation type="unfinished">Muestreo de alturas y elevaciones</translation>
+        <translation>Muestreo de alturas y elevaciones</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="361"/>
+        <location filename="../../ui/case_editor.cpp" line="365"/>
         <source>stable step of the explicit integrator: %1 ms</source>
-        <translation type="unfinished">paso estable del integrador explícito: %1 ms</translation>
+        <translation>paso estable del integrador explícito: %1 ms</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="376"/>
+        <location filename="../../ui/case_editor.cpp" line="380"/>
         <source>Evaluation window from</source>
-        <translation type="unfinished">Ventana de evaluación desde</translation>
+        <translation>Ventana de evaluación desde</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="378"/>
+        <location filename="../../ui/case_editor.cpp" line="382"/>
         <source>Low-pass filter (4th-order Butterworth, zero phase)</source>
-        <translation type="unfinished">Filtro paso bajo (Butterworth de 4.º orden, fase nula)</translation>
+        <translation>Filtro paso bajo (Butterworth de 4.º orden, fase nula)</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="401"/>
+        <location filename="../../ui/case_editor.cpp" line="405"/>
         <source>%1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="511"/>
+        <location filename="../../ui/case_editor.cpp" line="515"/>
         <source>Cannot run: %1</source>
-        <translation type="unfinished">No se puede calcular: %1</translation>
+        <translation>No se puede calcular: %1</translation>
     </message>
 </context>
 <context>
     <name>QWidget</name>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="578"/>
+        <location filename="../../ui/case_editor.cpp" line="582"/>
         <source>Elevation of the line (messenger sag schematic)</source>
-        <translation type="unfinished">Alzado de la línea (flecha del sustentador esquemática)</translation>
+        <translation>Alzado de la línea (flecha del sustentador esquemática)</translation>
     </message>
 </context>
 <context>
@@ -307,17 +307,17 @@
     <message>
         <location filename="../../ui/linkage_dialog.cpp" line="107"/>
         <source>Linkage study — the pantograph&apos;s four-bar frame</source>
-        <translation type="unfinished">Estudio del mecanismo — el cuadrilátero articulado del pantógrafo</translation>
+        <translation>Estudio del mecanismo — el cuadrilátero articulado del pantógrafo</translation>
     </message>
     <message>
         <location filename="../../ui/linkage_dialog.cpp" line="129"/>
         <source>Working height y_D</source>
-        <translation type="unfinished">Altura de trabajo y_D</translation>
+        <translation>Altura de trabajo y_D</translation>
     </message>
     <message>
         <location filename="../../ui/linkage_dialog.cpp" line="147"/>
         <source>Save the equivalent pantograph to the catalogue</source>
-        <translation type="unfinished">Guardar el pantógrafo equivalente en el catálogo</translation>
+        <translation>Guardar el pantógrafo equivalente en el catálogo</translation>
     </message>
     <message>
         <location filename="../../ui/linkage_dialog.cpp" line="186"/>
@@ -380,7 +380,7 @@
     <message>
         <location filename="../../ui/linkage_dialog.cpp" line="63"/>
         <source>The loop cannot close here.</source>
-        <translation type="unfinished">El cuadrilátero no cierra aquí.</translation>
+        <translation>El cuadrilátero no cierra aquí.</translation>
     </message>
     <message>
         <location filename="../../ui/linkage_dialog.cpp" line="98"/>
@@ -398,409 +398,409 @@
     <message>
         <location filename="../../ui/main_window.cpp" line="88"/>
         <source>Run</source>
-        <translation type="unfinished">Calcular</translation>
+        <translation>Calcular</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="90"/>
-        <location filename="../../ui/main_window.cpp" line="490"/>
+        <location filename="../../ui/main_window.cpp" line="496"/>
         <source>Cancel</source>
-        <translation type="unfinished">Cancelar</translation>
+        <translation>Cancelar</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="96"/>
         <source>ready</source>
-        <translation type="unfinished">listo</translation>
+        <translation>listo</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="120"/>
         <source>x = %1 m — %2 % — about %3 s left</source>
-        <translation type="unfinished">x = %1 m — %2 % — quedan unos %3 s</translation>
+        <translation>x = %1 m — %2 % — quedan unos %3 s</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="131"/>
         <source>done in %1 s</source>
-        <translation type="unfinished">hecho en %1 s</translation>
+        <translation>hecho en %1 s</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="140"/>
         <source>Run finished: Fm %1 N, σ %2 N.</source>
-        <translation type="unfinished">Cálculo terminado: Fm %1 N, σ %2 N.</translation>
+        <translation>Cálculo terminado: Fm %1 N, σ %2 N.</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="148"/>
         <source>cancelled</source>
-        <translation type="unfinished">cancelado</translation>
+        <translation>cancelado</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="149"/>
         <source>Run cancelled; the case and the catalogue are as they were.</source>
-        <translation type="unfinished">Cálculo cancelado; el caso y el catálogo siguen como estaban.</translation>
+        <translation>Cálculo cancelado; el caso y el catálogo siguen como estaban.</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="155"/>
         <source>failed</source>
-        <translation type="unfinished">fallido</translation>
+        <translation>fallido</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="156"/>
         <source>The run failed: %1</source>
-        <translation type="unfinished">El cálculo falló: %1</translation>
+        <translation>El cálculo falló: %1</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="173"/>
         <source>&amp;File</source>
-        <translation type="unfinished">&amp;Archivo</translation>
+        <translation>&amp;Archivo</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="174"/>
         <source>&amp;New case</source>
-        <translation type="unfinished">&amp;Nuevo caso</translation>
+        <translation>&amp;Nuevo caso</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="175"/>
         <source>&amp;Open case…</source>
-        <translation type="unfinished">&amp;Abrir caso…</translation>
+        <translation>&amp;Abrir caso…</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="177"/>
         <source>&amp;Save</source>
-        <translation type="unfinished">&amp;Guardar</translation>
+        <translation>&amp;Guardar</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="178"/>
         <source>Save &amp;as…</source>
-        <translation type="unfinished">Guardar &amp;como…</translation>
+        <translation>Guardar &amp;como…</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="180"/>
         <source>&amp;Recent cases</source>
-        <translation type="unfinished">Casos &amp;recientes</translation>
+        <translation>Casos &amp;recientes</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="182"/>
         <source>&amp;Import case…</source>
-        <translation type="unfinished">&amp;Importar caso…</translation>
+        <translation>&amp;Importar caso…</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="183"/>
         <source>&amp;Export case…</source>
-        <translation type="unfinished">&amp;Exportar caso…</translation>
+        <translation>&amp;Exportar caso…</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="184"/>
         <source>Export &amp;report…</source>
-        <translation type="unfinished">Exportar &amp;informe…</translation>
+        <translation>Exportar &amp;informe…</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="185"/>
         <source>Export &amp;video…</source>
-        <translation type="unfinished">Exportar &amp;vídeo…</translation>
+        <translation>Exportar &amp;vídeo…</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="187"/>
         <source>&amp;Quit</source>
-        <translation type="unfinished">&amp;Salir</translation>
+        <translation>&amp;Salir</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="189"/>
         <source>&amp;Edit</source>
-        <translation type="unfinished">&amp;Edición</translation>
+        <translation>&amp;Edición</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="190"/>
         <source>&amp;Undo</source>
-        <translation type="unfinished">&amp;Deshacer</translation>
+        <translation>&amp;Deshacer</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="192"/>
         <source>&amp;Redo</source>
-        <translation type="unfinished">&amp;Rehacer</translation>
+        <translation>&amp;Rehacer</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="203"/>
         <source>Cu&amp;t</source>
-        <translation type="unfinished">Cor&amp;tar</translation>
+        <translation>Cor&amp;tar</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="204"/>
         <source>&amp;Copy</source>
-        <translation type="unfinished">&amp;Copiar</translation>
+        <translation>&amp;Copiar</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="205"/>
         <source>&amp;Paste</source>
-        <translation type="unfinished">&amp;Pegar</translation>
+        <translation>&amp;Pegar</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="206"/>
         <source>&amp;Catalogue</source>
-        <translation type="unfinished">&amp;Catálogo</translation>
+        <translation>&amp;Catálogo</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="209"/>
         <source>&amp;Reports</source>
-        <translation type="unfinished">&amp;Informes</translation>
+        <translation>&amp;Informes</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="210"/>
         <source>Catalogue listing (PDF)…</source>
-        <translation type="unfinished">Listado del catálogo (PDF)…</translation>
+        <translation>Listado del catálogo (PDF)…</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="212"/>
         <source>Catalogue listing</source>
-        <translation type="unfinished">Listado del catálogo</translation>
+        <translation>Listado del catálogo</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="218"/>
-        <location filename="../../ui/main_window.cpp" line="480"/>
+        <location filename="../../ui/main_window.cpp" line="486"/>
         <source>Wrote %1 (%2 pages).</source>
-        <translation type="unfinished">Escrito %1 (%2 páginas).</translation>
+        <translation>Escrito %1 (%2 páginas).</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="221"/>
         <source>&amp;Tools</source>
-        <translation type="unfinished">&amp;Utilidades</translation>
+        <translation>&amp;Utilidades</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="222"/>
         <source>&amp;Linkage study…</source>
-        <translation type="unfinished">Estudio del &amp;mecanismo…</translation>
+        <translation>Estudio del &amp;mecanismo…</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="226"/>
         <source>&amp;Check the catalogue</source>
-        <translation type="unfinished">&amp;Comprobar el catálogo</translation>
+        <translation>&amp;Comprobar el catálogo</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="227"/>
         <source>&amp;Back up the catalogue…</source>
-        <translation type="unfinished">Copia de &amp;seguridad del catálogo…</translation>
+        <translation>Copia de &amp;seguridad del catálogo…</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="228"/>
         <source>C&amp;ompact the catalogue</source>
-        <translation type="unfinished">C&amp;ompactar el catálogo</translation>
+        <translation>C&amp;ompactar el catálogo</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="229"/>
         <source>&amp;Help</source>
-        <translation type="unfinished">A&amp;yuda</translation>
+        <translation>A&amp;yuda</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="230"/>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="234"/>
+        <location filename="../../ui/main_window.cpp" line="235"/>
         <source>The language changes when Catenaria starts again.</source>
         <translation>El idioma cambia al volver a abrir Catenaria.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="236"/>
-        <source>&amp;About Catenaria</source>
-        <translation type="unfinished">&amp;Acerca de Catenaria</translation>
-    </message>
-    <message>
         <location filename="../../ui/main_window.cpp" line="237"/>
+        <source>&amp;About Catenaria</source>
+        <translation>&amp;Acerca de Catenaria</translation>
+    </message>
+    <message>
+        <location filename="../../ui/main_window.cpp" line="238"/>
         <source>Main</source>
-        <translation type="unfinished">Principal</translation>
+        <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="267"/>
+        <location filename="../../ui/main_window.cpp" line="268"/>
         <source>Opened %1; last result: Fm %2 N.</source>
-        <translation type="unfinished">Abierto %1; último resultado: Fm %2 N.</translation>
+        <translation>Abierto %1; último resultado: Fm %2 N.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="277"/>
+        <location filename="../../ui/main_window.cpp" line="278"/>
         <source>Opened %1.</source>
-        <translation type="unfinished">Abierto %1.</translation>
+        <translation>Abierto %1.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="291"/>
+        <location filename="../../ui/main_window.cpp" line="292"/>
         <source>Saved %1.</source>
-        <translation type="unfinished">Guardado %1.</translation>
-    </message>
-    <message>
-        <location filename="../../ui/main_window.cpp" line="298"/>
-        <source>Save as</source>
-        <translation type="unfinished">Guardar como</translation>
-    </message>
-    <message>
-        <location filename="../../ui/main_window.cpp" line="298"/>
-        <source>Name of the new case</source>
-        <translation type="unfinished">Nombre del caso nuevo</translation>
+        <translation>Guardado %1.</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="299"/>
+        <source>Save as</source>
+        <translation>Guardar como</translation>
+    </message>
+    <message>
+        <location filename="../../ui/main_window.cpp" line="299"/>
+        <source>Name of the new case</source>
+        <translation>Nombre del caso nuevo</translation>
+    </message>
+    <message>
+        <location filename="../../ui/main_window.cpp" line="300"/>
         <source> (variant)</source>
-        <translation type="unfinished"> (variante)</translation>
+        <translation> (variante)</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="322"/>
+        <location filename="../../ui/main_window.cpp" line="323"/>
         <source>Cannot run: %1</source>
-        <translation type="unfinished">No se puede calcular: %1</translation>
+        <translation>No se puede calcular: %1</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="328"/>
+        <location filename="../../ui/main_window.cpp" line="329"/>
         <source>starting…</source>
-        <translation type="unfinished">empezando…</translation>
+        <translation>empezando…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="343"/>
+        <location filename="../../ui/main_window.cpp" line="344"/>
         <source>Open a case</source>
-        <translation type="unfinished">Abrir un caso</translation>
+        <translation>Abrir un caso</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="347"/>
+        <location filename="../../ui/main_window.cpp" line="348"/>
         <source>Filter by name or description…</source>
-        <translation type="unfinished">Filtrar por nombre o descripción…</translation>
+        <translation>Filtrar por nombre o descripción…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="351"/>
+        <location filename="../../ui/main_window.cpp" line="352"/>
         <source>name</source>
-        <translation type="unfinished">nombre</translation>
+        <translation>nombre</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="351"/>
+        <location filename="../../ui/main_window.cpp" line="352"/>
         <source>description</source>
-        <translation type="unfinished">descripción</translation>
+        <translation>descripción</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="351"/>
+        <location filename="../../ui/main_window.cpp" line="352"/>
         <source>modified</source>
-        <translation type="unfinished">modificado</translation>
+        <translation>modificado</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="351"/>
+        <location filename="../../ui/main_window.cpp" line="352"/>
         <source>last result</source>
-        <translation type="unfinished">último resultado</translation>
+        <translation>último resultado</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="371"/>
+        <location filename="../../ui/main_window.cpp" line="372"/>
         <source>Duplicate as a variant</source>
-        <translation type="unfinished">Duplicar como variante</translation>
+        <translation>Duplicar como variante</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="392"/>
+        <location filename="../../ui/main_window.cpp" line="394"/>
         <source>Catalogue — %1</source>
-        <translation type="unfinished">Catálogo — %1</translation>
+        <translation>Catálogo — %1</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="423"/>
+        <location filename="../../ui/main_window.cpp" line="426"/>
         <source>New row</source>
-        <translation type="unfinished">Fila nueva</translation>
+        <translation>Fila nueva</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="424"/>
+        <location filename="../../ui/main_window.cpp" line="427"/>
         <source>Delete the selected row</source>
-        <translation type="unfinished">Borrar la fila seleccionada</translation>
+        <translation>Borrar la fila seleccionada</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="431"/>
+        <location filename="../../ui/main_window.cpp" line="434"/>
         <source>Not saved: %1</source>
-        <translation type="unfinished">No guardado: %1</translation>
+        <translation>No guardado: %1</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="450"/>
+        <location filename="../../ui/main_window.cpp" line="456"/>
         <source>Import case</source>
-        <translation type="unfinished">Importar caso</translation>
+        <translation>Importar caso</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="450"/>
+        <location filename="../../ui/main_window.cpp" line="456"/>
         <source>Case files (*.json)</source>
-        <translation type="unfinished">Ficheros de caso (*.json)</translation>
+        <translation>Ficheros de caso (*.json)</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="455"/>
+        <location filename="../../ui/main_window.cpp" line="461"/>
         <source>Import</source>
-        <translation type="unfinished">Importar</translation>
+        <translation>Importar</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="466"/>
+        <location filename="../../ui/main_window.cpp" line="472"/>
         <source>Export case</source>
-        <translation type="unfinished">Exportar caso</translation>
+        <translation>Exportar caso</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="474"/>
+        <location filename="../../ui/main_window.cpp" line="480"/>
         <source>Run the case first: the report describes a result.</source>
-        <translation type="unfinished">Calcule antes el caso: el informe describe un resultado.</translation>
+        <translation>Calcule antes el caso: el informe describe un resultado.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="475"/>
+        <location filename="../../ui/main_window.cpp" line="481"/>
         <source>Export report</source>
-        <translation type="unfinished">Exportar informe</translation>
+        <translation>Exportar informe</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="486"/>
+        <location filename="../../ui/main_window.cpp" line="492"/>
         <source>Run the case first: the video shows a result.</source>
-        <translation type="unfinished">Calcule antes el caso: el vídeo muestra un resultado.</translation>
+        <translation>Calcule antes el caso: el vídeo muestra un resultado.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="487"/>
+        <location filename="../../ui/main_window.cpp" line="493"/>
         <source>Export video</source>
-        <translation type="unfinished">Exportar vídeo</translation>
+        <translation>Exportar vídeo</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="490"/>
+        <location filename="../../ui/main_window.cpp" line="496"/>
         <source>Encoding the video…</source>
-        <translation type="unfinished">Codificando el vídeo…</translation>
-    </message>
-    <message>
-        <location filename="../../ui/main_window.cpp" line="500"/>
-        <source>Wrote %1 (%2 frames).</source>
-        <translation type="unfinished">Escrito %1 (%2 fotogramas).</translation>
+        <translation>Codificando el vídeo…</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="506"/>
-        <source>The catalogue is sound.</source>
-        <translation type="unfinished">El catálogo está bien.</translation>
+        <source>Wrote %1 (%2 frames).</source>
+        <translation>Escrito %1 (%2 fotogramas).</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="515"/>
-        <source>Back up the catalogue</source>
-        <translation type="unfinished">Copia de seguridad del catálogo</translation>
+        <location filename="../../ui/main_window.cpp" line="512"/>
+        <source>The catalogue is sound.</source>
+        <translation>El catálogo está bien.</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="521"/>
+        <source>Back up the catalogue</source>
+        <translation>Copia de seguridad del catálogo</translation>
+    </message>
+    <message>
+        <location filename="../../ui/main_window.cpp" line="527"/>
         <source>Backed up to %1.</source>
-        <translation type="unfinished">Copia en %1.</translation>
-    </message>
-    <message>
-        <location filename="../../ui/main_window.cpp" line="528"/>
-        <source>The catalogue is compacted.</source>
-        <translation type="unfinished">El catálogo está compactado.</translation>
-    </message>
-    <message>
-        <location filename="../../ui/main_window.cpp" line="533"/>
-        <source>About Catenaria</source>
-        <translation type="unfinished">Acerca de Catenaria</translation>
+        <translation>Copia en %1.</translation>
     </message>
     <message>
         <location filename="../../ui/main_window.cpp" line="534"/>
+        <source>The catalogue is compacted.</source>
+        <translation>El catálogo está compactado.</translation>
+    </message>
+    <message>
+        <location filename="../../ui/main_window.cpp" line="539"/>
+        <source>About Catenaria</source>
+        <translation>Acerca de Catenaria</translation>
+    </message>
+    <message>
+        <location filename="../../ui/main_window.cpp" line="540"/>
         <source>&lt;b&gt;Catenaria&lt;/b&gt; %1&lt;br&gt;Pantograph–catenary dynamic interaction, after the INDICA tool (Benet et al.). Catalogue: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="537"/>
+        <location filename="../../ui/main_window.cpp" line="543"/>
         <source>none</source>
-        <translation type="unfinished">ninguno</translation>
+        <translation>ninguno</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="544"/>
+        <location filename="../../ui/main_window.cpp" line="550"/>
         <source>Catenaria — %1[*]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="569"/>
+        <location filename="../../ui/main_window.cpp" line="575"/>
         <source>Unsaved changes</source>
-        <translation type="unfinished">Cambios sin guardar</translation>
+        <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="570"/>
+        <location filename="../../ui/main_window.cpp" line="576"/>
         <source>The case %1 has unsaved changes. Save them?</source>
-        <translation type="unfinished">El caso %1 tiene cambios sin guardar. ¿Guardarlos?</translation>
+        <translation>El caso %1 tiene cambios sin guardar. ¿Guardarlos?</translation>
     </message>
 </context>
 <context>
@@ -1376,77 +1376,62 @@ Software: Catenaria %4</source>
     </message>
 </context>
 <context>
-    <name>QWidget</name>
-    <message>
-        <source>No wire snapshots in this result (snapshot rate 0).</source>
-        <translation type="vanished">Este resultado no tiene instantáneas de los hilos (frecuencia 0).</translation>
-    </message>
-    <message>
-        <source>Elevation of the line (messenger sag schematic)</source>
-        <translation type="vanished">Alzado de la línea (flecha del sustentador esquemática)</translation>
-    </message>
-    <message>
-        <source>The loop cannot close here.</source>
-        <translation type="vanished">El cuadrilátero no cierra aquí.</translation>
-    </message>
-</context>
-<context>
     <name>catenaria::ui::ResultsWindow</name>
     <message>
         <location filename="../../ui/results_window.cpp" line="61"/>
         <source>Results</source>
-        <translation type="unfinished">Resultados</translation>
+        <translation>Resultados</translation>
     </message>
     <message>
         <location filename="../../ui/results_window.cpp" line="73"/>
         <source>Statistics</source>
-        <translation type="unfinished">Estadísticas</translation>
+        <translation>Estadísticas</translation>
     </message>
     <message>
         <location filename="../../ui/results_window.cpp" line="79"/>
         <location filename="../../ui/results_window.cpp" line="111"/>
         <source>Play</source>
-        <translation type="unfinished">Reproducir</translation>
+        <translation>Reproducir</translation>
     </message>
     <message>
         <location filename="../../ui/results_window.cpp" line="87"/>
         <source>vertical exaggeration × </source>
-        <translation type="unfinished">exageración vertical × </translation>
+        <translation>exageración vertical × </translation>
     </message>
     <message>
         <location filename="../../ui/results_window.cpp" line="92"/>
         <source>Animation</source>
-        <translation type="unfinished">Animación</translation>
+        <translation>Animación</translation>
     </message>
     <message>
         <location filename="../../ui/results_window.cpp" line="96"/>
         <source>Export %1…</source>
-        <translation type="unfinished">Exportar %1…</translation>
+        <translation>Exportar %1…</translation>
     </message>
     <message>
         <location filename="../../ui/results_window.cpp" line="111"/>
         <source>Pause</source>
-        <translation type="unfinished">Pausa</translation>
+        <translation>Pausa</translation>
     </message>
     <message>
         <location filename="../../ui/results_window.cpp" line="124"/>
         <source>Results — %1</source>
-        <translation type="unfinished">Resultados — %1</translation>
+        <translation>Resultados — %1</translation>
     </message>
     <message>
         <location filename="../../ui/results_window.cpp" line="149"/>
         <source>quantity</source>
-        <translation type="unfinished">magnitud</translation>
+        <translation>magnitud</translation>
     </message>
     <message>
         <location filename="../../ui/results_window.cpp" line="151"/>
         <source>pantograph %1</source>
-        <translation type="unfinished">pantógrafo %1</translation>
+        <translation>pantógrafo %1</translation>
     </message>
     <message>
         <location filename="../../ui/results_window.cpp" line="152"/>
         <source>criterion</source>
-        <translation type="unfinished">criterio</translation>
+        <translation>criterio</translation>
     </message>
     <message>
         <location filename="../../ui/results_window.cpp" line="161"/>
@@ -1496,625 +1481,17 @@ Software: Catenaria %4</source>
     <message>
         <location filename="../../ui/results_window.cpp" line="168"/>
         <source>loss of contact [%]</source>
-        <translation type="unfinished">pérdida de contacto [%]</translation>
+        <translation>pérdida de contacto [%]</translation>
     </message>
     <message>
         <location filename="../../ui/results_window.cpp" line="180"/>
         <source>uplift at the evaluated supports [mm]</source>
-        <translation type="unfinished">elevación en los apoyos evaluados [mm]</translation>
+        <translation>elevación en los apoyos evaluados [mm]</translation>
     </message>
     <message>
         <location filename="../../ui/results_window.cpp" line="192"/>
         <source>Export diagram</source>
-        <translation type="unfinished">Exportar diagrama</translation>
-    </message>
-</context>
-<context>
-    <name>catenaria::ui::CaseEditor</name>
-    <message>
-        <source>General</source>
-        <translation type="vanished">General</translation>
-    </message>
-    <message>
-        <source>Line</source>
-        <translation type="vanished">Línea</translation>
-    </message>
-    <message>
-        <source>Pantographs</source>
-        <translation type="vanished">Pantógrafos</translation>
-    </message>
-    <message>
-        <source>Operation</source>
-        <translation type="vanished">Explotación</translation>
-    </message>
-    <message>
-        <source>Solver</source>
-        <translation type="vanished">Cálculo</translation>
-    </message>
-    <message>
-        <source>Evaluation</source>
-        <translation type="vanished">Evaluación</translation>
-    </message>
-    <message>
-        <source>A description good enough to find this calculation again.</source>
-        <translation type="vanished">Una descripción que permita volver a encontrar este cálculo.</translation>
-    </message>
-    <message>
-        <source>Name</source>
-        <translation type="vanished">Nombre</translation>
-    </message>
-    <message>
-        <source>Description</source>
-        <translation type="vanished">Descripción</translation>
-    </message>
-    <message>
-        <source>Catenary</source>
-        <translation type="vanished">Catenaria</translation>
-    </message>
-    <message>
-        <source>Contact wire tension</source>
-        <translation type="vanished">Tensión del hilo de contacto</translation>
-    </message>
-    <message>
-        <source>Messenger wire tension</source>
-        <translation type="vanished">Tensión del sustentador</translation>
-    </message>
-    <message>
-        <source>Rayleigh α</source>
-        <translation type="vanished">Rayleigh α</translation>
-    </message>
-    <message>
-        <source>Rayleigh β</source>
-        <translation type="vanished">Rayleigh β</translation>
-    </message>
-    <message>
-        <source>length [m]</source>
-        <translation type="vanished">longitud [m]</translation>
-    </message>
-    <message>
-        <source>CW height [m]</source>
-        <translation type="vanished">altura HC [m]</translation>
-    </message>
-    <message>
-        <source>encumbrance [m]</source>
-        <translation type="vanished">altura de catenaria [m]</translation>
-    </message>
-    <message>
-        <source>pre-sag [m]</source>
-        <translation type="vanished">flecha previa [m]</translation>
-    </message>
-    <message>
-        <source>droppers: positions [m]</source>
-        <translation type="vanished">péndolas: posiciones [m]</translation>
-    </message>
-    <message>
-        <source>steady arm: mass [kg], stiffness [N/m]</source>
-        <translation type="vanished">brazo de atirantado: masa [kg], rigidez [N/m]</translation>
-    </message>
-    <message>
-        <source>messenger support [N/m]</source>
-        <translation type="vanished">apoyo del sustentador [N/m]</translation>
-    </message>
-    <message>
-        <source>fixed</source>
-        <translation type="vanished">fijo</translation>
-    </message>
-    <message>
-        <source>pantograph</source>
-        <translation type="vanished">pantógrafo</translation>
-    </message>
-    <message>
-        <source>offset [m]</source>
-        <translation type="vanished">distancia [m]</translation>
-    </message>
-    <message>
-        <source>masses [kg]</source>
-        <translation type="vanished">masas [kg]</translation>
-    </message>
-    <message>
-        <source>springs [N/m]</source>
-        <translation type="vanished">muelles [N/m]</translation>
-    </message>
-    <message>
-        <source>dampers [N·s/m]</source>
-        <translation type="vanished">amortiguadores [N·s/m]</translation>
-    </message>
-    <message>
-        <source>static force [N]</source>
-        <translation type="vanished">fuerza estática [N]</translation>
-    </message>
-    <message>
-        <source>Use for the selected pantograph</source>
-        <translation type="vanished">Usar para el pantógrafo seleccionado</translation>
-    </message>
-    <message>
-        <source>From the catalogue:</source>
-        <translation type="vanished">Del catálogo:</translation>
-    </message>
-    <message>
-        <source>Add a pantograph like the last one</source>
-        <translation type="vanished">Añadir un pantógrafo como el último</translation>
-    </message>
-    <message>
-        <source>Remove the last pantograph</source>
-        <translation type="vanished">Quitar el último pantógrafo</translation>
-    </message>
-    <message>
-        <source>Speed</source>
-        <translation type="vanished">Velocidad</translation>
-    </message>
-    <message>
-        <source>Leading pantograph from</source>
-        <translation type="vanished">Pantógrafo delantero desde</translation>
-    </message>
-    <message>
-        <source>to</source>
-        <translation type="vanished">hasta</translation>
-    </message>
-    <message>
-        <source>implicit (Newmark / HHT-α)</source>
-        <translation type="vanished">implícito (Newmark / HHT-α)</translation>
-    </message>
-    <message>
-        <source>explicit (central differences)</source>
-        <translation type="vanished">explícito (diferencias centrales)</translation>
-    </message>
-    <message>
-        <source>automatic (0.9 × stable step)</source>
-        <translation type="vanished">automático (0,9 × paso estable)</translation>
-    </message>
-    <message>
-        <source>stable step of the explicit integrator: not computed</source>
-        <translation type="vanished">paso estable del integrador explícito: sin calcular</translation>
-    </message>
-    <message>
-        <source>Compute the stable step</source>
-        <translation type="vanished">Calcular el paso estable</translation>
-    </message>
-    <message>
-        <source>penalty</source>
-        <translation type="vanished">penalización</translation>
-    </message>
-    <message>
-        <source>Lagrange multipliers</source>
-        <translation type="vanished">multiplicadores de Lagrange</translation>
-    </message>
-    <message>
-        <source>every step</source>
-        <translation type="vanished">cada paso</translation>
-    </message>
-    <message>
-        <source>Integrator</source>
-        <translation type="vanished">Integrador</translation>
-    </message>
-    <message>
-        <source>Maximum element length</source>
-        <translation type="vanished">Longitud máxima de elemento</translation>
-    </message>
-    <message>
-        <source>Time step</source>
-        <translation type="vanished">Paso de tiempo</translation>
-    </message>
-    <message>
-        <source>Contact</source>
-        <translation type="vanished">Contacto</translation>
-    </message>
-    <message>
-        <source>Penalty stiffness</source>
-        <translation type="vanished">Rigidez de penalización</translation>
-    </message>
-    <message>
-        <source>HHT α (0 = average acceleration)</source>
-        <translation type="vanished">HHT α (0 = aceleración media)</translation>
-    </message>
-    <message>
-        <source>Wire snapshots (animation)</source>
-        <translation type="vanished">Instantáneas de los hilos (animación)</translation>
-    </message>
-    <message>
-        <source>Output sampling of heights and uplifts</source>
-        <translation type="vanished">Muestreo de alturas y elevaciones</translation>
-    </message>
-    <message>
-        <source>stable step of the explicit integrator: %1 ms</source>
-        <translation type="vanished">paso estable del integrador explícito: %1 ms</translation>
-    </message>
-    <message>
-        <source>Evaluation window from</source>
-        <translation type="vanished">Ventana de evaluación desde</translation>
-    </message>
-    <message>
-        <source>Low-pass filter (4th-order Butterworth, zero phase)</source>
-        <translation type="vanished">Filtro paso bajo (Butterworth de 4.º orden, fase nula)</translation>
-    </message>
-    <message>
-        <source>Cannot run: %1</source>
-        <translation type="vanished">No se puede calcular: %1</translation>
-    </message>
-</context>
-<context>
-    <name>catenaria::ui::LinkageDialog</name>
-    <message>
-        <source>Linkage study — the pantograph&apos;s four-bar frame</source>
-        <translation type="vanished">Estudio del mecanismo — el cuadrilátero articulado del pantógrafo</translation>
-    </message>
-    <message>
-        <source>Working height y_D</source>
-        <translation type="vanished">Altura de trabajo y_D</translation>
-    </message>
-    <message>
-        <source>Save the equivalent pantograph to the catalogue</source>
-        <translation type="vanished">Guardar el pantógrafo equivalente en el catálogo</translation>
-    </message>
-</context>
-<context>
-    <name>catenaria::ui::MainWindow</name>
-    <message>
-        <source>Run</source>
-        <translation type="vanished">Calcular</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation type="vanished">Cancelar</translation>
-    </message>
-    <message>
-        <source>ready</source>
-        <translation type="vanished">listo</translation>
-    </message>
-    <message>
-        <source>x = %1 m — %2 % — about %3 s left</source>
-        <translation type="vanished">x = %1 m — %2 % — quedan unos %3 s</translation>
-    </message>
-    <message>
-        <source>done in %1 s</source>
-        <translation type="vanished">hecho en %1 s</translation>
-    </message>
-    <message>
-        <source>Run finished: Fm %1 N, σ %2 N.</source>
-        <translation type="vanished">Cálculo terminado: Fm %1 N, σ %2 N.</translation>
-    </message>
-    <message>
-        <source>cancelled</source>
-        <translation type="vanished">cancelado</translation>
-    </message>
-    <message>
-        <source>Run cancelled; the case and the catalogue are as they were.</source>
-        <translation type="vanished">Cálculo cancelado; el caso y el catálogo siguen como estaban.</translation>
-    </message>
-    <message>
-        <source>failed</source>
-        <translation type="vanished">fallido</translation>
-    </message>
-    <message>
-        <source>The run failed: %1</source>
-        <translation type="vanished">El cálculo falló: %1</translation>
-    </message>
-    <message>
-        <source>&amp;File</source>
-        <translation type="vanished">&amp;Archivo</translation>
-    </message>
-    <message>
-        <source>&amp;New case</source>
-        <translation type="vanished">&amp;Nuevo caso</translation>
-    </message>
-    <message>
-        <source>&amp;Open case…</source>
-        <translation type="vanished">&amp;Abrir caso…</translation>
-    </message>
-    <message>
-        <source>&amp;Save</source>
-        <translation type="vanished">&amp;Guardar</translation>
-    </message>
-    <message>
-        <source>Save &amp;as…</source>
-        <translation type="vanished">Guardar &amp;como…</translation>
-    </message>
-    <message>
-        <source>&amp;Recent cases</source>
-        <translation type="vanished">Casos &amp;recientes</translation>
-    </message>
-    <message>
-        <source>&amp;Import case…</source>
-        <translation type="vanished">&amp;Importar caso…</translation>
-    </message>
-    <message>
-        <source>&amp;Export case…</source>
-        <translation type="vanished">&amp;Exportar caso…</translation>
-    </message>
-    <message>
-        <source>Export &amp;report…</source>
-        <translation type="vanished">Exportar &amp;informe…</translation>
-    </message>
-    <message>
-        <source>Export &amp;video…</source>
-        <translation type="vanished">Exportar &amp;vídeo…</translation>
-    </message>
-    <message>
-        <source>&amp;Quit</source>
-        <translation type="vanished">&amp;Salir</translation>
-    </message>
-    <message>
-        <source>&amp;Edit</source>
-        <translation type="vanished">&amp;Edición</translation>
-    </message>
-    <message>
-        <source>&amp;Undo</source>
-        <translation type="vanished">&amp;Deshacer</translation>
-    </message>
-    <message>
-        <source>&amp;Redo</source>
-        <translation type="vanished">&amp;Rehacer</translation>
-    </message>
-    <message>
-        <source>Cu&amp;t</source>
-        <translation type="vanished">Cor&amp;tar</translation>
-    </message>
-    <message>
-        <source>&amp;Copy</source>
-        <translation type="vanished">&amp;Copiar</translation>
-    </message>
-    <message>
-        <source>&amp;Paste</source>
-        <translation type="vanished">&amp;Pegar</translation>
-    </message>
-    <message>
-        <source>&amp;Catalogue</source>
-        <translation type="vanished">&amp;Catálogo</translation>
-    </message>
-    <message>
-        <source>&amp;Reports</source>
-        <translation type="vanished">&amp;Informes</translation>
-    </message>
-    <message>
-        <source>Catalogue listing (PDF)…</source>
-        <translation type="vanished">Listado del catálogo (PDF)…</translation>
-    </message>
-    <message>
-        <source>Catalogue listing</source>
-        <translation type="vanished">Listado del catálogo</translation>
-    </message>
-    <message>
-        <source>Wrote %1 (%2 pages).</source>
-        <translation type="vanished">Escrito %1 (%2 páginas).</translation>
-    </message>
-    <message>
-        <source>&amp;Tools</source>
-        <translation type="vanished">&amp;Utilidades</translation>
-    </message>
-    <message>
-        <source>&amp;Linkage study…</source>
-        <translation type="vanished">Estudio del &amp;mecanismo…</translation>
-    </message>
-    <message>
-        <source>&amp;Check the catalogue</source>
-        <translation type="vanished">&amp;Comprobar el catálogo</translation>
-    </message>
-    <message>
-        <source>&amp;Back up the catalogue…</source>
-        <translation type="vanished">Copia de &amp;seguridad del catálogo…</translation>
-    </message>
-    <message>
-        <source>C&amp;ompact the catalogue</source>
-        <translation type="vanished">C&amp;ompactar el catálogo</translation>
-    </message>
-    <message>
-        <source>&amp;Help</source>
-        <translation type="vanished">A&amp;yuda</translation>
-    </message>
-    <message>
-        <source>&amp;About Catenaria</source>
-        <translation type="vanished">&amp;Acerca de Catenaria</translation>
-    </message>
-    <message>
-        <source>Main</source>
-        <translation type="vanished">Principal</translation>
-    </message>
-    <message>
-        <source>Opened %1; last result: Fm %2 N.</source>
-        <translation type="vanished">Abierto %1; último resultado: Fm %2 N.</translation>
-    </message>
-    <message>
-        <source>Opened %1.</source>
-        <translation type="vanished">Abierto %1.</translation>
-    </message>
-    <message>
-        <source>Saved %1.</source>
-        <translation type="vanished">Guardado %1.</translation>
-    </message>
-    <message>
-        <source>Save as</source>
-        <translation type="vanished">Guardar como</translation>
-    </message>
-    <message>
-        <source>Name of the new case</source>
-        <translation type="vanished">Nombre del caso nuevo</translation>
-    </message>
-    <message>
-        <source> (variant)</source>
-        <translation type="vanished"> (variante)</translation>
-    </message>
-    <message>
-        <source>Cannot run: %1</source>
-        <translation type="vanished">No se puede calcular: %1</translation>
-    </message>
-    <message>
-        <source>starting…</source>
-        <translation type="vanished">empezando…</translation>
-    </message>
-    <message>
-        <source>Open a case</source>
-        <translation type="vanished">Abrir un caso</translation>
-    </message>
-    <message>
-        <source>Filter by name or description…</source>
-        <translation type="vanished">Filtrar por nombre o descripción…</translation>
-    </message>
-    <message>
-        <source>name</source>
-        <translation type="vanished">nombre</translation>
-    </message>
-    <message>
-        <source>description</source>
-        <translation type="vanished">descripción</translation>
-    </message>
-    <message>
-        <source>modified</source>
-        <translation type="vanished">modificado</translation>
-    </message>
-    <message>
-        <source>last result</source>
-        <translation type="vanished">último resultado</translation>
-    </message>
-    <message>
-        <source>Duplicate as a variant</source>
-        <translation type="vanished">Duplicar como variante</translation>
-    </message>
-    <message>
-        <source>Catalogue — %1</source>
-        <translation type="vanished">Catálogo — %1</translation>
-    </message>
-    <message>
-        <source>New row</source>
-        <translation type="vanished">Fila nueva</translation>
-    </message>
-    <message>
-        <source>Delete the selected row</source>
-        <translation type="vanished">Borrar la fila seleccionada</translation>
-    </message>
-    <message>
-        <source>Not saved: %1</source>
-        <translation type="vanished">No guardado: %1</translation>
-    </message>
-    <message>
-        <source>Import case</source>
-        <translation type="vanished">Importar caso</translation>
-    </message>
-    <message>
-        <source>Case files (*.json)</source>
-        <translation type="vanished">Ficheros de caso (*.json)</translation>
-    </message>
-    <message>
-        <source>Import</source>
-        <translation type="vanished">Importar</translation>
-    </message>
-    <message>
-        <source>Export case</source>
-        <translation type="vanished">Exportar caso</translation>
-    </message>
-    <message>
-        <source>Run the case first: the report describes a result.</source>
-        <translation type="vanished">Calcule antes el caso: el informe describe un resultado.</translation>
-    </message>
-    <message>
-        <source>Export report</source>
-        <translation type="vanished">Exportar informe</translation>
-    </message>
-    <message>
-        <source>Run the case first: the video shows a result.</source>
-        <translation type="vanished">Calcule antes el caso: el vídeo muestra un resultado.</translation>
-    </message>
-    <message>
-        <source>Export video</source>
-        <translation type="vanished">Exportar vídeo</translation>
-    </message>
-    <message>
-        <source>Encoding the video…</source>
-        <translation type="vanished">Codificando el vídeo…</translation>
-    </message>
-    <message>
-        <source>Wrote %1 (%2 frames).</source>
-        <translation type="vanished">Escrito %1 (%2 fotogramas).</translation>
-    </message>
-    <message>
-        <source>The catalogue is sound.</source>
-        <translation type="vanished">El catálogo está bien.</translation>
-    </message>
-    <message>
-        <source>Back up the catalogue</source>
-        <translation type="vanished">Copia de seguridad del catálogo</translation>
-    </message>
-    <message>
-        <source>Backed up to %1.</source>
-        <translation type="vanished">Copia en %1.</translation>
-    </message>
-    <message>
-        <source>The catalogue is compacted.</source>
-        <translation type="vanished">El catálogo está compactado.</translation>
-    </message>
-    <message>
-        <source>About Catenaria</source>
-        <translation type="vanished">Acerca de Catenaria</translation>
-    </message>
-    <message>
-        <source>none</source>
-        <translation type="vanished">ninguno</translation>
-    </message>
-    <message>
-        <source>Unsaved changes</source>
-        <translation type="vanished">Cambios sin guardar</translation>
-    </message>
-    <message>
-        <source>The case %1 has unsaved changes. Save them?</source>
-        <translation type="vanished">El caso %1 tiene cambios sin guardar. ¿Guardarlos?</translation>
-    </message>
-</context>
-<context>
-    <name>catenaria::ui::ResultsWindow</name>
-    <message>
-        <source>Results</source>
-        <translation type="vanished">Resultados</translation>
-    </message>
-    <message>
-        <source>Statistics</source>
-        <translation type="vanished">Estadísticas</translation>
-    </message>
-    <message>
-        <source>Play</source>
-        <translation type="vanished">Reproducir</translation>
-    </message>
-    <message>
-        <source>vertical exaggeration × </source>
-        <translation type="vanished">exageración vertical × </translation>
-    </message>
-    <message>
-        <source>Animation</source>
-        <translation type="vanished">Animación</translation>
-    </message>
-    <message>
-        <source>Export %1…</source>
-        <translation type="vanished">Exportar %1…</translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation type="vanished">Pausa</translation>
-    </message>
-    <message>
-        <source>Results — %1</source>
-        <translation type="vanished">Resultados — %1</translation>
-    </message>
-    <message>
-        <source>quantity</source>
-        <translation type="vanished">magnitud</translation>
-    </message>
-    <message>
-        <source>pantograph %1</source>
-        <translation type="vanished">pantógrafo %1</translation>
-    </message>
-    <message>
-        <source>criterion</source>
-        <translation type="vanished">criterio</translation>
-    </message>
-    <message>
-        <source>loss of contact [%]</source>
-        <translation type="vanished">pérdida de contacto [%]</translation>
-    </message>
-    <message>
-        <source>uplift at the evaluated supports [mm]</source>
-        <translation type="vanished">elevación en los apoyos evaluados [mm]</translation>
-    </message>
-    <message>
-        <source>Export diagram</source>
-        <translation type="vanished">Exportar diagrama</translation>
+        <translation>Exportar diagrama</translation>
     </message>
 </context>
 </TS>
