@@ -2,9 +2,12 @@
 
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
+#include <QDataWidgetMapper>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QFileDialog>
+#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QInputDialog>
@@ -20,6 +23,7 @@
 #include <QSortFilterProxyModel>
 #include <QSqlError>
 #include <QSqlQuery>
+#include <QSqlRecord>
 #include <QSqlRelationalDelegate>
 #include <QSqlRelationalTableModel>
 #include <QSqlTableModel>
@@ -388,9 +392,15 @@ void MainWindow::showOpenDialog() {
 }
 
 void MainWindow::showCatalogueTable(const QString& table) {
+    if (auto d = catalogueDialog(table))
+        d->exec();
+}
+
+std::unique_ptr<QDialog> MainWindow::catalogueDialog(const QString& table) {
     if (!m_catalogue)
-        return;
-    QDialog d(this);
+        return nullptr;
+    auto dialog = std::make_unique<QDialog>(this);
+    QDialog& d = *dialog;
     d.setWindowTitle(tr("Catalogue — %1").arg(table));
     d.resize(1100, 560);
     auto* v = new QVBoxLayout(&d);
@@ -398,10 +408,13 @@ void MainWindow::showCatalogueTable(const QString& table) {
     auto* model = new QSqlRelationalTableModel(&d, m_catalogue->database());
     model->setTable(table);
     model->setJoinMode(QSqlRelationalTableModel::LeftJoin);
+    QMap<int, QString> labels;  // relational columns keep a readable name
     auto relate = [&](const char* column, const char* other) {
         const int i = model->fieldIndex(column);
-        if (i >= 0)
-            model->setRelation(i, QSqlRelation(other, "id", "name"));
+        if (i < 0)
+            return;
+        model->setRelation(i, QSqlRelation(other, "id", "name"));
+        labels[i] = QString(column).chopped(3);
     };
     relate("material_id", "materials");
     relate("contact_wire_id", "wire_types");
@@ -411,12 +424,44 @@ void MainWindow::showCatalogueTable(const QString& table) {
     relate("catenary2_id", "catenaries");
     model->setEditStrategy(QSqlTableModel::OnManualSubmit);
     model->select();
+    for (auto it = labels.begin(); it != labels.end(); ++it)
+        model->setHeaderData(it.key(), Qt::Horizontal, it.value());
     auto* view = new QTableView;
     view->setObjectName("catalogueTable");
     view->setModel(model);
     view->setItemDelegate(new QSqlRelationalDelegate(view));
     view->setSelectionBehavior(QAbstractItemView::SelectRows);
-    v->addWidget(view);
+    // The detail form of the selected row: one field per column, relational ones as pickers.
+    auto* split = new QHBoxLayout;
+    split->addWidget(view, 3);
+    auto* formBox = new QWidget;
+    formBox->setObjectName("catalogueDetail");
+    auto* form = new QFormLayout(formBox);
+    auto* mapper = new QDataWidgetMapper(&d);
+    mapper->setModel(model);
+    mapper->setItemDelegate(new QSqlRelationalDelegate(mapper));
+    mapper->setSubmitPolicy(QDataWidgetMapper::AutoSubmit);
+    for (int col = 0; col < model->columnCount(); ++col) {
+        const QString field = labels.value(col, model->record().fieldName(col));
+        if (field == "id")
+            continue;
+        QWidget* editor;
+        if (QSqlTableModel* rel = model->relationModel(col)) {
+            auto* combo = new QComboBox;
+            combo->setModel(rel);
+            combo->setModelColumn(rel->fieldIndex("name"));
+            editor = combo;
+        } else {
+            editor = new QLineEdit;
+        }
+        form->addRow(field, editor);
+        mapper->addMapping(editor, col);
+    }
+    split->addWidget(formBox, 2);
+    v->addLayout(split);
+    connect(view->selectionModel(), &QItemSelectionModel::currentRowChanged, mapper,
+            &QDataWidgetMapper::setCurrentModelIndex);
+    mapper->toFirst();
     auto* message = new QLabel;
     message->setObjectName("catalogueMessage");
     message->setWordWrap(true);
@@ -426,9 +471,11 @@ void MainWindow::showCatalogueTable(const QString& table) {
     auto* add = buttons->addButton(tr("New row"), QDialogButtonBox::ActionRole);
     auto* del = buttons->addButton(tr("Delete the selected row"), QDialogButtonBox::ActionRole);
     v->addWidget(buttons);
+    buttons->setObjectName("catalogueButtons");
+    del->setObjectName("catalogueDelete");
     connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
-    connect(add, &QPushButton::clicked, &d, [&] { model->insertRow(model->rowCount()); });
-    connect(buttons->button(QDialogButtonBox::Save), &QPushButton::clicked, &d, [&] {
+    connect(add, &QPushButton::clicked, &d, [model] { model->insertRow(model->rowCount()); });
+    connect(buttons->button(QDialogButtonBox::Save), &QPushButton::clicked, &d, [model, message] {
         // The database's CHECK constraints and foreign keys validate; their message is shown.
         if (!model->submitAll()) {
             message->setText(tr("Not saved: %1").arg(model->lastError().databaseText()));
@@ -437,7 +484,7 @@ void MainWindow::showCatalogueTable(const QString& table) {
             message->setText(QString());
         }
     });
-    connect(del, &QPushButton::clicked, &d, [&] {
+    connect(del, &QPushButton::clicked, &d, [this, model, view, message, table] {
         const int row = view->currentIndex().row();
         if (row < 0)
             return;
@@ -448,7 +495,7 @@ void MainWindow::showCatalogueTable(const QString& table) {
         else
             model->select();
     });
-    d.exec();
+    return dialog;
 }
 
 void MainWindow::importCase() {

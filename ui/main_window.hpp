@@ -17,6 +17,7 @@ class QProgressBar;
 class QPushButton;
 class QUndoStack;
 class QMenu;
+class QDialog;
 
 namespace catenaria::ui {
 
@@ -42,6 +43,8 @@ class MainWindow : public QMainWindow {
     db::Catalogue* catalogue() const { return m_catalogue.get(); }
     QProgressBar* progress() const { return m_progress; }
     QString lastMessage() const { return m_lastMessage; }
+    // The maintenance dialog of a catalogue table (not shown): table, detail form, delete.
+    std::unique_ptr<QDialog> catalogueDialog(const QString& table);
 
   signals:
     void runFinished(bool ok);

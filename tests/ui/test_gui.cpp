@@ -11,6 +11,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTabWidget>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -198,4 +199,35 @@ TEST_CASE("the interface speaks Spanish when asked", "[ui][gui][language]") {
         test::saveScreenshot(w, "main_window_es");
     }
     REQUIRE(ui::installLanguage(app, "en"));
+}
+
+TEST_CASE("catalogue maintenance: table, detail form with pickers, protected deletion",
+          "[ui][gui][catalogue]") {
+    test::application();
+    QTemporaryDir dir;
+    ui::MainWindow w(dir.filePath("catalogue.sqlite"));
+    auto d = w.catalogueDialog("wire_types");
+    REQUIRE(d);
+    d->show();
+    auto* view = d->findChild<QTableView*>("catalogueTable");
+    REQUIRE(view);
+    // The detail form has a picker (combo box) for the material.
+    auto* detail = d->findChild<QWidget*>("catalogueDetail");
+    REQUIRE(detail);
+    CHECK(!detail->findChildren<QComboBox*>().isEmpty());
+    // Select the EN 50318 contact wire (in use by the reference catenary) and try to delete it.
+    auto* model = view->model();
+    int row = -1;
+    for (int r = 0; r < model->rowCount(); ++r)
+        for (int c = 0; c < model->columnCount(); ++c)
+            if (model->data(model->index(r, c)).toString() == "EN50318-2002 contact wire")
+                row = r;
+    REQUIRE(row >= 0);
+    view->selectRow(row);
+    QApplication::processEvents();
+    test::saveScreenshot(*d, "catalogue_wire_types");
+    d->findChild<QPushButton*>("catalogueDelete")->click();
+    CHECK(d->findChild<QLabel*>("catalogueMessage")->text().contains("is in use"));
+    QString error;
+    CHECK(w.catalogue()->loadCase("en50318-2002-250", &error));
 }
