@@ -8,19 +8,9 @@
 namespace catenaria::ui {
 namespace {
 
-// Linear interpolation of a profile given at xs.
-double interp(const std::vector<double>& xs, const std::vector<float>& ys, double x) {
-    if (x <= xs.front())
-        return ys.front();
-    if (x >= xs.back())
-        return ys.back();
-    const auto it = std::upper_bound(xs.begin(), xs.end(), x);
-    const std::size_t j = it - xs.begin();
-    const double t = (x - xs[j - 1]) / (xs[j] - xs[j - 1]);
-    return ys[j - 1] + t * (ys[j] - ys[j - 1]);
-}
-
-double interpD(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
+// Linear interpolation of a profile given at xs (float snapshots or double static heights).
+template <class T>
+double interp(const std::vector<double>& xs, const std::vector<T>& ys, double x) {
     if (x <= xs.front())
         return ys.front();
     if (x >= xs.back())
@@ -95,8 +85,8 @@ void drawAnimationFrame(QPainter& p, QSize size, const SimulationCase& c,
             const double x = xa + (xb - xa) * i / samples;
             if (x < g.x.front() || x > g.x.back())
                 continue;
-            const double yc = exaggerated(interpD(g.x, g.staticContact, x), interp(g.x, cw, x));
-            const double ym = exaggerated(interpD(g.x, g.staticMessenger, x), interp(g.x, mw, x));
+            const double yc = exaggerated(interp(g.x, g.staticContact, x), interp(g.x, cw, x));
+            const double ym = exaggerated(interp(g.x, g.staticMessenger, x), interp(g.x, mw, x));
             if (!started) {
                 pc.moveTo(X(x), Y(yc));
                 pm.moveTo(X(x), Y(ym));
@@ -114,9 +104,9 @@ void drawAnimationFrame(QPainter& p, QSize size, const SimulationCase& c,
                 const double x = sx[s] + d.position;
                 if (x < xa || x > xb)
                     continue;
-                const double yc = exaggerated(interpD(g.x, g.staticContact, x), interp(g.x, cw, x));
+                const double yc = exaggerated(interp(g.x, g.staticContact, x), interp(g.x, cw, x));
                 const double ym =
-                    exaggerated(interpD(g.x, g.staticMessenger, x), interp(g.x, mw, x));
+                    exaggerated(interp(g.x, g.staticMessenger, x), interp(g.x, mw, x));
                 p.drawLine(QPointF(X(x), Y(yc)), QPointF(X(x), Y(ym)));
             }
         p.setPen(QPen(kWire[cat % 2], 2));
