@@ -810,6 +810,25 @@ bool Catalogue::saveResult(const QString& caseName, const SimulationCase& c,
             data.push_back(&ps.contacts[j].force);
         }
     }
+    // The output-sampled series too, when they were sampled at every step (the default), so a
+    // reopened case shows all its diagrams.
+    if (r.outputIndex.size() == r.time.size()) {
+        for (std::size_t p = 0; p < r.pantographs.size(); ++p) {
+            const auto& ps = r.pantographs[p];
+            const QString k = QString("p%1_").arg(p + 1);
+            for (std::size_t m = 0; m < ps.massHeight.size(); ++m) {
+                columns << k + QString("mass%1_m").arg(m + 1);
+                data.push_back(&ps.massHeight[m]);
+            }
+            columns << k + "contact_height_m" << k + "static_contact_height_m";
+            data.push_back(&ps.contactHeight);
+            data.push_back(&ps.staticContactHeight);
+        }
+        for (std::size_t s = 0; s < r.supportX.size(); ++s) {
+            columns << QString("uplift_%1_m").arg(s);
+            data.push_back(&r.supportUplift[s]);
+        }
+    }
     QByteArray raw;
     raw.reserve(static_cast<int>(data.size() * r.time.size() * sizeof(float)));
     for (const auto* col : data)

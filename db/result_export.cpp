@@ -8,6 +8,9 @@
 
 #include "catenaria/version.hpp"
 #include "post/statistics.hpp"
+#include "statics/line_statics.hpp"
+
+#include <cmath>
 
 namespace catenaria::db {
 
@@ -69,6 +72,90 @@ QJsonObject summaryJson(const SimulationCase& c, const dynamics::SimulationResul
         {"statics_s", r.staticsSeconds},
         {"max_slack_droppers", r.maxSlackDroppers},
         {"pantographs", pantos}};
+}
+
+std::optional<dynamics::SimulationResult> resultFromSeries(const SimulationCase& c,
+                                                           const QMap<QString, QVector<float>>& s) {
+    auto column = [&](const QString& name) {
+        const QVector<float> v = s.value(name);
+        return std::vector<double>(v.begin(), v.end());
+    };
+    dynamics::SimulationResult r;
+    r.time = column("time_s");
+    if (r.time.size() < 2)
+        return std::nullopt;
+    const std::size_t n = r.time.size();
+    r.timeStep = r.time[1] - r.time[0];
+    r.steps = static_cast<long>(n) - 1;
+    r.simulatedTime = r.time.back();
+    r.speed = c.operation.speed;
+    const bool outputs = s.contains("p1_contact_height_m");
+    for (std::size_t i = 0; outputs && i < n; ++i)
+        r.outputIndex.push_back(static_cast<int>(i));
+    const double fs = 1.0 / r.timeStep;
+    const auto& e = c.evaluation;
+    for (std::size_t p = 0; p < c.train.size(); ++p) {
+        const QString k = QString("p%1_").arg(p + 1);
+        dynamics::PantographSeries ps;
+        ps.position = column(k + "x_m");
+        ps.totalForce = column(k + "force_N");
+        if (ps.position.size() != n || ps.totalForce.size() != n)
+            return std::nullopt;
+        ps.totalStats = post::contactStatistics(ps.totalForce, ps.position, fs, e.filterCutoff,
+                                                e.windowStart, e.windowEnd, &ps.totalFiltered);
+        for (std::size_t j = 0; j < c.train[p].type.contactElements.size(); ++j) {
+            dynamics::ContactSeries cs;
+            cs.catenary = static_cast<int>(j);
+            cs.force = column(k + QString("c%1_force_N").arg(j + 1));
+            if (cs.force.size() != n)
+                return std::nullopt;
+            cs.stats = post::contactStatistics(cs.force, ps.position, fs, e.filterCutoff,
+                                               e.windowStart, e.windowEnd, &cs.filtered);
+            ps.contacts.push_back(std::move(cs));
+        }
+        for (std::size_t m = 0; outputs && m < c.train[p].type.masses.size(); ++m)
+            ps.massHeight.push_back(column(k + QString("mass%1_m").arg(m + 1)));
+        if (outputs) {
+            ps.contactHeight = column(k + "contact_height_m");
+            ps.staticContactHeight = column(k + "static_contact_height_m");
+        }
+        r.pantographs.push_back(std::move(ps));
+    }
+    for (std::size_t cat = 0; cat < c.catenaries.size(); ++cat) {
+        const auto sx = c.catenaries[cat].supportPositions();
+        for (double x : sx) {
+            r.supportX.push_back(x);
+            r.supportCatenary.push_back(static_cast<int>(cat));
+        }
+    }
+    for (std::size_t i = 0; outputs && i < r.supportX.size(); ++i) {
+        r.supportUplift.push_back(column(QString("uplift_%1_m").arg(i)));
+        for (double xs : e.upliftSupports)
+            if (std::abs(r.supportX[i] - xs) < 1e-3)
+                for (double u : r.supportUplift.back())
+                    r.maxUpliftAtEvaluatedSupports = std::max(r.maxUpliftAtEvaluatedSupports, u);
+    }
+    if (!outputs)
+        r.supportUplift.assign(r.supportX.size(), {});
+    // Static profiles for the elevation diagram.
+    try {
+        const auto st = statics::solveLineStatics(c);
+        for (const auto& cs : st.catenaries) {
+            dynamics::CatenarySnapshotGrid g;
+            for (int node = 0; node < cs.mesh->nodeCount(); ++node) {
+                g.x.push_back(cs.mesh->x(node));
+                g.staticContact.push_back(
+                    cs.design.staticState[fem::fullIndex(node, fem::Wire::Contact, false)]);
+                g.staticMessenger.push_back(
+                    cs.design.staticState[fem::fullIndex(node, fem::Wire::Messenger, false)]);
+            }
+            r.grids.push_back(std::move(g));
+        }
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+    r.integratorDescription = "stored result";
+    return r;
 }
 
 bool writeRunOutputs(const SimulationCase& c, const dynamics::SimulationResult& r,

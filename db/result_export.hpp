@@ -4,7 +4,10 @@
 
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QMap>
 #include <QString>
+#include <QVector>
+#include <optional>
 
 #include "dynamics/simulation.hpp"
 #include "model/simulation_case.hpp"
@@ -15,6 +18,12 @@ namespace catenaria::db {
 QJsonArray metricsJson(const post::ContactStatistics& s, double upliftMm);
 
 QJsonObject summaryJson(const SimulationCase& c, const dynamics::SimulationResult& r);
+
+// Rebuilds a result from the columns a catalogue stored (Catalogue::lastTimeSeries): the time
+// series, the statistics recomputed from them, the static wire profiles from the case's statics.
+// No wire snapshots (recompute the case for the animation). Empty when the columns do not fit.
+std::optional<dynamics::SimulationResult> resultFromSeries(const SimulationCase& c,
+                                                           const QMap<QString, QVector<float>>& s);
 
 // Writes summary.json, contact_force.csv (every step) and motion.csv (output samples) into
 // dir. Returns false with *error set when a file cannot be written.

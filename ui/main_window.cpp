@@ -36,6 +36,7 @@
 
 #include "catenaria/version.hpp"
 #include "db/case_json.hpp"
+#include "db/result_export.hpp"
 #include "model/reference_cases.hpp"
 #include "ui/case_editor.hpp"
 #include "ui/catalogue_report_pdf.hpp"
@@ -268,6 +269,16 @@ bool MainWindow::openCase(const QString& name) {
     setModified(false);
     addRecent(name);
     QString e2;
+    // Reopening a case shows its last result (all diagrams but the animation).
+    if (const auto series = m_catalogue->lastTimeSeries(name, &e2))
+        if (auto r = db::resultFromSeries(*c, *series)) {
+            auto shared = std::make_shared<const dynamics::SimulationResult>(std::move(*r));
+            g_last = shared;
+            m_previous = shared;
+            m_previousCase = c->name;
+            m_results->setRun(*c, shared);
+            m_results->show();
+        }
     if (const auto last = m_catalogue->lastResult(name, &e2))
         say(tr("Opened %1; last result: Fm %2 N.")
                 .arg(name)
