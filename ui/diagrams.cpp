@@ -70,25 +70,46 @@ QCPItemStraightLine* vline(QCustomPlot& p, double x, const QColor& c, Qt::PenSty
     return l;
 }
 
+// The samples of a pantograph while it is under a contact wire (not entering or leaving the
+// line on the rigid wire end).
+void onLine(const SimulationCase& c, const std::vector<double>& x, const std::vector<double>& y,
+            std::vector<double>& xo, std::vector<double>& yo) {
+    double a = 1e300, b = -1e300;
+    for (const auto& cat : c.catenaries) {
+        const auto sx = cat.supportPositions();
+        a = std::min(a, sx.front());
+        b = std::max(b, sx.back());
+    }
+    xo.clear();
+    yo.clear();
+    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i)
+        if (x[i] >= a && x[i] <= b)
+            xo.push_back(x[i]), yo.push_back(y[i]);
+}
+
 void efforts(QCustomPlot& p, const SimulationCase& c, const dynamics::SimulationResult& r) {
     style(p, QObject::tr("Efforts — contact force along the line"),
           QObject::tr("position of the pantograph [m]"), QObject::tr("contact force [N]"));
     for (std::size_t i = 0; i < r.pantographs.size(); ++i) {
         const auto& ps = r.pantographs[i];
+        std::vector<double> xs, ys;
         auto* raw = p.addGraph();
-        addDecimated(raw, ps.position, ps.totalForce);
+        onLine(c, ps.position, ps.totalForce, xs, ys);
+        addDecimated(raw, xs, ys);
         QColor light = colour(static_cast<int>(i));
         light.setAlpha(70);
         raw->setPen(QPen(light, 1));
         raw->setName(QObject::tr("pantograph %1 raw").arg(i + 1));
         auto* f = p.addGraph();
-        addDecimated(f, ps.position, ps.totalFiltered);
+        onLine(c, ps.position, ps.totalFiltered, xs, ys);
+        addDecimated(f, xs, ys);
         f->setPen(QPen(colour(static_cast<int>(i)), 1.6));
         f->setName(QObject::tr("pantograph %1, 0–%2 Hz").arg(i + 1).arg(c.evaluation.filterCutoff));
         if (ps.contacts.size() > 1)
             for (std::size_t j = 0; j < ps.contacts.size(); ++j) {
                 auto* g = p.addGraph();
-                addDecimated(g, ps.position, ps.contacts[j].filtered);
+                onLine(c, ps.position, ps.contacts[j].filtered, xs, ys);
+                addDecimated(g, xs, ys);
                 g->setPen(QPen(colour(static_cast<int>(i + j + 2)), 1.0, Qt::DashLine));
                 g->setName(QObject::tr("pantograph %1, wire %2").arg(i + 1).arg(j + 1));
             }
