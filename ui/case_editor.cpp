@@ -10,6 +10,7 @@
 #include <QPainterPath>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -513,6 +514,44 @@ QStringList CaseEditor::problems() const {
 void CaseEditor::revalidate() {
     const QStringList p = problems();
     m_problems->setText(p.isEmpty() ? QString() : tr("Cannot run: %1").arg(p.join("\n")));
+    // Each message also marks the field it names (red frame, the message as its tooltip) and
+    // the tab that holds it.
+    const std::vector<std::pair<QString, QWidget*>> fields = {
+        {"operation: speed", m_speed},
+        {"operation: end", m_end},
+        {"operation: the leading", m_start},
+        {"solver: maximum element", m_element},
+        {"solver: time step", m_step},
+        {"solver: the implicit", m_step},
+        {"solver: penalty", m_kc},
+        {"solver: HHT", m_hht},
+        {"solver: snapshot", m_snapshots},
+        {"solver: output", m_output},
+        {"evaluation: the window", m_winEnd},
+        {"evaluation: filter", m_filter},
+        {", contact wire: tension", m_cwTension},
+        {", messenger wire: tension", m_mwTension},
+        {"Rayleigh α", m_alpha},
+        {"Rayleigh β", m_beta},
+        {", span ", m_spans},
+        {"pantograph ", m_pantos},
+        {"train:", m_pantos}};
+    for (const auto& [key, w] : fields) {
+        w->setStyleSheet(QString());
+        w->setToolTip(QString());
+    }
+    for (int t = 0; t < m_tabs->count(); ++t)
+        m_tabs->tabBar()->setTabTextColor(t, QColor());
+    for (const QString& msg : p)
+        for (const auto& [key, w] : fields)
+            if (msg.contains(key)) {
+                w->setStyleSheet("border: 1px solid #b00020;");
+                w->setToolTip(msg);
+                for (int t = 0; t < m_tabs->count(); ++t)
+                    if (m_tabs->widget(t)->isAncestorOf(w))
+                        m_tabs->tabBar()->setTabTextColor(t, QColor("#b00020"));
+                break;
+            }
     emit validityChanged(p.isEmpty());
 }
 

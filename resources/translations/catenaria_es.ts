@@ -12,284 +12,284 @@
 <context>
     <name>catenaria::ui::CaseEditor</name>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="61"/>
+        <location filename="../../ui/case_editor.cpp" line="62"/>
         <source>General</source>
         <translation>General</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="62"/>
+        <location filename="../../ui/case_editor.cpp" line="63"/>
         <source>Line</source>
         <translation>Línea</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="63"/>
+        <location filename="../../ui/case_editor.cpp" line="64"/>
         <source>Pantographs</source>
         <translation>Pantógrafos</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="64"/>
+        <location filename="../../ui/case_editor.cpp" line="65"/>
         <source>Operation</source>
         <translation>Explotación</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="65"/>
+        <location filename="../../ui/case_editor.cpp" line="66"/>
         <source>Solver</source>
         <translation>Cálculo</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="66"/>
+        <location filename="../../ui/case_editor.cpp" line="67"/>
         <source>Evaluation</source>
         <translation>Evaluación</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="83"/>
+        <location filename="../../ui/case_editor.cpp" line="84"/>
         <source>A description good enough to find this calculation again.</source>
         <translation>Una descripción que permita volver a encontrar este cálculo.</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="84"/>
+        <location filename="../../ui/case_editor.cpp" line="85"/>
         <source>Name</source>
         <translation>Nombre</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="85"/>
+        <location filename="../../ui/case_editor.cpp" line="86"/>
         <source>Description</source>
         <translation>Descripción</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="107"/>
+        <location filename="../../ui/case_editor.cpp" line="108"/>
         <source>Catenary</source>
         <translation>Catenaria</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="108"/>
+        <location filename="../../ui/case_editor.cpp" line="109"/>
         <source>Contact wire tension</source>
         <translation>Tensión del hilo de contacto</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="109"/>
+        <location filename="../../ui/case_editor.cpp" line="110"/>
         <source>Messenger wire tension</source>
         <translation>Tensión del sustentador</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="110"/>
+        <location filename="../../ui/case_editor.cpp" line="111"/>
         <source>Rayleigh α</source>
         <translation>Rayleigh α</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="111"/>
+        <location filename="../../ui/case_editor.cpp" line="112"/>
         <source>Rayleigh β</source>
         <translation>Rayleigh β</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="116"/>
+        <location filename="../../ui/case_editor.cpp" line="117"/>
         <source>length [m]</source>
         <translation>longitud [m]</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="116"/>
+        <location filename="../../ui/case_editor.cpp" line="117"/>
         <source>CW height [m]</source>
         <translation>altura HC [m]</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="116"/>
+        <location filename="../../ui/case_editor.cpp" line="117"/>
         <source>encumbrance [m]</source>
         <translation>altura de catenaria [m]</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="116"/>
+        <location filename="../../ui/case_editor.cpp" line="117"/>
         <source>pre-sag [m]</source>
         <translation>flecha previa [m]</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="117"/>
+        <location filename="../../ui/case_editor.cpp" line="118"/>
         <source>droppers: positions [m]</source>
         <translation>péndolas: posiciones [m]</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="117"/>
+        <location filename="../../ui/case_editor.cpp" line="118"/>
         <source>steady arm: mass [kg], stiffness [N/m]</source>
         <translation>brazo de atirantado: masa [kg], rigidez [N/m]</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="118"/>
+        <location filename="../../ui/case_editor.cpp" line="119"/>
         <source>messenger support [N/m]</source>
         <translation>apoyo del sustentador [N/m]</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="185"/>
-        <location filename="../../ui/case_editor.cpp" line="466"/>
+        <location filename="../../ui/case_editor.cpp" line="186"/>
+        <location filename="../../ui/case_editor.cpp" line="467"/>
         <source>fixed</source>
         <translation>fijo</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="201"/>
+        <location filename="../../ui/case_editor.cpp" line="202"/>
         <source>pantograph</source>
         <translation>pantógrafo</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="201"/>
+        <location filename="../../ui/case_editor.cpp" line="202"/>
         <source>offset [m]</source>
         <translation>distancia [m]</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="201"/>
+        <location filename="../../ui/case_editor.cpp" line="202"/>
         <source>masses [kg]</source>
         <translation>masas [kg]</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="202"/>
+        <location filename="../../ui/case_editor.cpp" line="203"/>
         <source>springs [N/m]</source>
         <translation>muelles [N/m]</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="202"/>
+        <location filename="../../ui/case_editor.cpp" line="203"/>
         <source>dampers [N·s/m]</source>
         <translation>amortiguadores [N·s/m]</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="203"/>
+        <location filename="../../ui/case_editor.cpp" line="204"/>
         <source>static force [N]</source>
         <translation>fuerza estática [N]</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="209"/>
+        <location filename="../../ui/case_editor.cpp" line="210"/>
         <source>Use for the selected pantograph</source>
         <translation>Usar para el pantógrafo seleccionado</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="211"/>
+        <location filename="../../ui/case_editor.cpp" line="212"/>
         <source>From the catalogue:</source>
         <translation>Del catálogo:</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="228"/>
+        <location filename="../../ui/case_editor.cpp" line="229"/>
         <source>Add a pantograph like the last one</source>
         <translation>Añadir un pantógrafo como el último</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="229"/>
+        <location filename="../../ui/case_editor.cpp" line="230"/>
         <source>Remove the last pantograph</source>
         <translation>Quitar el último pantógrafo</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="291"/>
+        <location filename="../../ui/case_editor.cpp" line="292"/>
         <source>Speed</source>
         <translation>Velocidad</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="292"/>
+        <location filename="../../ui/case_editor.cpp" line="293"/>
         <source>Leading pantograph from</source>
         <translation>Pantógrafo delantero desde</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="293"/>
-        <location filename="../../ui/case_editor.cpp" line="381"/>
+        <location filename="../../ui/case_editor.cpp" line="294"/>
+        <location filename="../../ui/case_editor.cpp" line="382"/>
         <source>to</source>
         <translation>hasta</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="310"/>
+        <location filename="../../ui/case_editor.cpp" line="311"/>
         <source>implicit (Newmark / HHT-α)</source>
         <translation>implícito (Newmark / HHT-α)</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="310"/>
+        <location filename="../../ui/case_editor.cpp" line="311"/>
         <source>explicit (central differences)</source>
         <translation>explícito (diferencias centrales)</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="313"/>
+        <location filename="../../ui/case_editor.cpp" line="314"/>
         <source>automatic (0.9 × stable step)</source>
         <translation>automático (0,9 × paso estable)</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="314"/>
+        <location filename="../../ui/case_editor.cpp" line="315"/>
         <source>stable step of the explicit integrator: not computed</source>
         <translation>paso estable del integrador explícito: sin calcular</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="316"/>
+        <location filename="../../ui/case_editor.cpp" line="317"/>
         <source>Compute the stable step</source>
         <translation>Calcular el paso estable</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="320"/>
+        <location filename="../../ui/case_editor.cpp" line="321"/>
         <source>penalty</source>
         <translation>penalización</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="320"/>
+        <location filename="../../ui/case_editor.cpp" line="321"/>
         <source>Lagrange multipliers</source>
         <translation>multiplicadores de Lagrange</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="325"/>
+        <location filename="../../ui/case_editor.cpp" line="326"/>
         <source>every step</source>
         <translation>cada paso</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="326"/>
+        <location filename="../../ui/case_editor.cpp" line="327"/>
         <source>Integrator</source>
         <translation>Integrador</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="327"/>
+        <location filename="../../ui/case_editor.cpp" line="328"/>
         <source>Maximum element length</source>
         <translation>Longitud máxima de elemento</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="328"/>
+        <location filename="../../ui/case_editor.cpp" line="329"/>
         <source>Time step</source>
         <translation>Paso de tiempo</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="330"/>
+        <location filename="../../ui/case_editor.cpp" line="331"/>
         <source>Contact</source>
         <translation>Contacto</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="331"/>
+        <location filename="../../ui/case_editor.cpp" line="332"/>
         <source>Penalty stiffness</source>
         <translation>Rigidez de penalización</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="332"/>
+        <location filename="../../ui/case_editor.cpp" line="333"/>
         <source>HHT α (0 = average acceleration)</source>
         <translation>HHT α (0 = aceleración media)</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="333"/>
+        <location filename="../../ui/case_editor.cpp" line="334"/>
         <source>Wire snapshots (animation)</source>
         <translation>Instantáneas de los hilos (animación)</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="334"/>
+        <location filename="../../ui/case_editor.cpp" line="335"/>
         <source>Output sampling of heights and uplifts</source>
         <translation>Muestreo de alturas y elevaciones</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="365"/>
+        <location filename="../../ui/case_editor.cpp" line="366"/>
         <source>stable step of the explicit integrator: %1 ms</source>
         <translation>paso estable del integrador explícito: %1 ms</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="380"/>
+        <location filename="../../ui/case_editor.cpp" line="381"/>
         <source>Evaluation window from</source>
         <translation>Ventana de evaluación desde</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="382"/>
+        <location filename="../../ui/case_editor.cpp" line="383"/>
         <source>Low-pass filter (4th-order Butterworth, zero phase)</source>
         <translation>Filtro paso bajo (Butterworth de 4.º orden, fase nula)</translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="405"/>
+        <location filename="../../ui/case_editor.cpp" line="406"/>
         <source>%1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="515"/>
+        <location filename="../../ui/case_editor.cpp" line="516"/>
         <source>Cannot run: %1</source>
         <translation>No se puede calcular: %1</translation>
     </message>
@@ -297,7 +297,7 @@
 <context>
     <name>QWidget</name>
     <message>
-        <location filename="../../ui/case_editor.cpp" line="582"/>
+        <location filename="../../ui/case_editor.cpp" line="607"/>
         <source>Elevation of the line (messenger sag schematic)</source>
         <translation>Alzado de la línea (flecha del sustentador esquemática)</translation>
     </message>
@@ -391,414 +391,414 @@
 <context>
     <name>catenaria::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/main_window.cpp" line="76"/>
+        <location filename="../../ui/main_window.cpp" line="81"/>
         <source>Catenaria — pantograph–catenary interaction</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="88"/>
+        <location filename="../../ui/main_window.cpp" line="93"/>
         <source>Run</source>
         <translation>Calcular</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="90"/>
-        <location filename="../../ui/main_window.cpp" line="496"/>
+        <location filename="../../ui/main_window.cpp" line="95"/>
+        <location filename="../../ui/main_window.cpp" line="554"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="96"/>
+        <location filename="../../ui/main_window.cpp" line="101"/>
         <source>ready</source>
         <translation>listo</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="120"/>
+        <location filename="../../ui/main_window.cpp" line="125"/>
         <source>x = %1 m — %2 % — about %3 s left</source>
         <translation>x = %1 m — %2 % — quedan unos %3 s</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="131"/>
+        <location filename="../../ui/main_window.cpp" line="136"/>
         <source>done in %1 s</source>
         <translation>hecho en %1 s</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="140"/>
+        <location filename="../../ui/main_window.cpp" line="145"/>
         <source>Run finished: Fm %1 N, σ %2 N.</source>
         <translation>Cálculo terminado: Fm %1 N, σ %2 N.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="148"/>
+        <location filename="../../ui/main_window.cpp" line="153"/>
         <source>cancelled</source>
         <translation>cancelado</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="149"/>
+        <location filename="../../ui/main_window.cpp" line="154"/>
         <source>Run cancelled; the case and the catalogue are as they were.</source>
         <translation>Cálculo cancelado; el caso y el catálogo siguen como estaban.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="155"/>
+        <location filename="../../ui/main_window.cpp" line="160"/>
         <source>failed</source>
         <translation>fallido</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="156"/>
+        <location filename="../../ui/main_window.cpp" line="161"/>
         <source>The run failed: %1</source>
         <translation>El cálculo falló: %1</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="173"/>
+        <location filename="../../ui/main_window.cpp" line="178"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="174"/>
+        <location filename="../../ui/main_window.cpp" line="179"/>
         <source>&amp;New case</source>
         <translation>&amp;Nuevo caso</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="175"/>
+        <location filename="../../ui/main_window.cpp" line="180"/>
         <source>&amp;Open case…</source>
         <translation>&amp;Abrir caso…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="177"/>
+        <location filename="../../ui/main_window.cpp" line="182"/>
         <source>&amp;Save</source>
         <translation>&amp;Guardar</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="178"/>
+        <location filename="../../ui/main_window.cpp" line="183"/>
         <source>Save &amp;as…</source>
         <translation>Guardar &amp;como…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="180"/>
+        <location filename="../../ui/main_window.cpp" line="185"/>
         <source>&amp;Recent cases</source>
         <translation>Casos &amp;recientes</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="182"/>
+        <location filename="../../ui/main_window.cpp" line="187"/>
         <source>&amp;Import case…</source>
         <translation>&amp;Importar caso…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="183"/>
+        <location filename="../../ui/main_window.cpp" line="188"/>
         <source>&amp;Export case…</source>
         <translation>&amp;Exportar caso…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="184"/>
+        <location filename="../../ui/main_window.cpp" line="189"/>
         <source>Export &amp;report…</source>
         <translation>Exportar &amp;informe…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="185"/>
+        <location filename="../../ui/main_window.cpp" line="190"/>
         <source>Export &amp;video…</source>
         <translation>Exportar &amp;vídeo…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="187"/>
+        <location filename="../../ui/main_window.cpp" line="192"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="189"/>
+        <location filename="../../ui/main_window.cpp" line="194"/>
         <source>&amp;Edit</source>
         <translation>&amp;Edición</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="190"/>
+        <location filename="../../ui/main_window.cpp" line="195"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="192"/>
+        <location filename="../../ui/main_window.cpp" line="197"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="203"/>
+        <location filename="../../ui/main_window.cpp" line="208"/>
         <source>Cu&amp;t</source>
         <translation>Cor&amp;tar</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="204"/>
+        <location filename="../../ui/main_window.cpp" line="209"/>
         <source>&amp;Copy</source>
         <translation>&amp;Copiar</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="205"/>
+        <location filename="../../ui/main_window.cpp" line="210"/>
         <source>&amp;Paste</source>
         <translation>&amp;Pegar</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="206"/>
+        <location filename="../../ui/main_window.cpp" line="211"/>
         <source>&amp;Catalogue</source>
         <translation>&amp;Catálogo</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="209"/>
+        <location filename="../../ui/main_window.cpp" line="214"/>
         <source>&amp;Reports</source>
         <translation>&amp;Informes</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="210"/>
+        <location filename="../../ui/main_window.cpp" line="215"/>
         <source>Catalogue listing (PDF)…</source>
         <translation>Listado del catálogo (PDF)…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="212"/>
+        <location filename="../../ui/main_window.cpp" line="217"/>
         <source>Catalogue listing</source>
         <translation>Listado del catálogo</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="218"/>
-        <location filename="../../ui/main_window.cpp" line="486"/>
+        <location filename="../../ui/main_window.cpp" line="223"/>
+        <location filename="../../ui/main_window.cpp" line="544"/>
         <source>Wrote %1 (%2 pages).</source>
         <translation>Escrito %1 (%2 páginas).</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="221"/>
+        <location filename="../../ui/main_window.cpp" line="226"/>
         <source>&amp;Tools</source>
         <translation>&amp;Utilidades</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="222"/>
+        <location filename="../../ui/main_window.cpp" line="227"/>
         <source>&amp;Linkage study…</source>
         <translation>Estudio del &amp;mecanismo…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="226"/>
+        <location filename="../../ui/main_window.cpp" line="231"/>
         <source>&amp;Check the catalogue</source>
         <translation>&amp;Comprobar el catálogo</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="227"/>
+        <location filename="../../ui/main_window.cpp" line="232"/>
         <source>&amp;Back up the catalogue…</source>
         <translation>Copia de &amp;seguridad del catálogo…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="228"/>
+        <location filename="../../ui/main_window.cpp" line="233"/>
         <source>C&amp;ompact the catalogue</source>
         <translation>C&amp;ompactar el catálogo</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="229"/>
+        <location filename="../../ui/main_window.cpp" line="234"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="230"/>
+        <location filename="../../ui/main_window.cpp" line="235"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="235"/>
+        <location filename="../../ui/main_window.cpp" line="240"/>
         <source>The language changes when Catenaria starts again.</source>
         <translation>El idioma cambia al volver a abrir Catenaria.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="237"/>
+        <location filename="../../ui/main_window.cpp" line="242"/>
         <source>&amp;About Catenaria</source>
         <translation>&amp;Acerca de Catenaria</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="238"/>
+        <location filename="../../ui/main_window.cpp" line="243"/>
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="268"/>
+        <location filename="../../ui/main_window.cpp" line="283"/>
         <source>Opened %1; last result: Fm %2 N.</source>
         <translation>Abierto %1; último resultado: Fm %2 N.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="278"/>
+        <location filename="../../ui/main_window.cpp" line="293"/>
         <source>Opened %1.</source>
         <translation>Abierto %1.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="292"/>
+        <location filename="../../ui/main_window.cpp" line="307"/>
         <source>Saved %1.</source>
         <translation>Guardado %1.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="299"/>
+        <location filename="../../ui/main_window.cpp" line="314"/>
         <source>Save as</source>
         <translation>Guardar como</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="299"/>
+        <location filename="../../ui/main_window.cpp" line="314"/>
         <source>Name of the new case</source>
         <translation>Nombre del caso nuevo</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="300"/>
+        <location filename="../../ui/main_window.cpp" line="315"/>
         <source> (variant)</source>
         <translation> (variante)</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="323"/>
+        <location filename="../../ui/main_window.cpp" line="338"/>
         <source>Cannot run: %1</source>
         <translation>No se puede calcular: %1</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="329"/>
+        <location filename="../../ui/main_window.cpp" line="344"/>
         <source>starting…</source>
         <translation>empezando…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="344"/>
+        <location filename="../../ui/main_window.cpp" line="359"/>
         <source>Open a case</source>
         <translation>Abrir un caso</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="348"/>
+        <location filename="../../ui/main_window.cpp" line="363"/>
         <source>Filter by name or description…</source>
         <translation>Filtrar por nombre o descripción…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="352"/>
+        <location filename="../../ui/main_window.cpp" line="367"/>
         <source>name</source>
         <translation>nombre</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="352"/>
+        <location filename="../../ui/main_window.cpp" line="367"/>
         <source>description</source>
         <translation>descripción</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="352"/>
+        <location filename="../../ui/main_window.cpp" line="367"/>
         <source>modified</source>
         <translation>modificado</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="352"/>
+        <location filename="../../ui/main_window.cpp" line="367"/>
         <source>last result</source>
         <translation>último resultado</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="372"/>
+        <location filename="../../ui/main_window.cpp" line="387"/>
         <source>Duplicate as a variant</source>
         <translation>Duplicar como variante</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="394"/>
+        <location filename="../../ui/main_window.cpp" line="415"/>
         <source>Catalogue — %1</source>
         <translation>Catálogo — %1</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="426"/>
+        <location filename="../../ui/main_window.cpp" line="482"/>
         <source>New row</source>
         <translation>Fila nueva</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="427"/>
+        <location filename="../../ui/main_window.cpp" line="483"/>
         <source>Delete the selected row</source>
         <translation>Borrar la fila seleccionada</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="434"/>
+        <location filename="../../ui/main_window.cpp" line="492"/>
         <source>Not saved: %1</source>
         <translation>No guardado: %1</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="456"/>
+        <location filename="../../ui/main_window.cpp" line="514"/>
         <source>Import case</source>
         <translation>Importar caso</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="456"/>
+        <location filename="../../ui/main_window.cpp" line="514"/>
         <source>Case files (*.json)</source>
         <translation>Ficheros de caso (*.json)</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="461"/>
+        <location filename="../../ui/main_window.cpp" line="519"/>
         <source>Import</source>
         <translation>Importar</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="472"/>
+        <location filename="../../ui/main_window.cpp" line="530"/>
         <source>Export case</source>
         <translation>Exportar caso</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="480"/>
+        <location filename="../../ui/main_window.cpp" line="538"/>
         <source>Run the case first: the report describes a result.</source>
         <translation>Calcule antes el caso: el informe describe un resultado.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="481"/>
+        <location filename="../../ui/main_window.cpp" line="539"/>
         <source>Export report</source>
         <translation>Exportar informe</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="492"/>
+        <location filename="../../ui/main_window.cpp" line="550"/>
         <source>Run the case first: the video shows a result.</source>
         <translation>Calcule antes el caso: el vídeo muestra un resultado.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="493"/>
+        <location filename="../../ui/main_window.cpp" line="551"/>
         <source>Export video</source>
         <translation>Exportar vídeo</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="496"/>
+        <location filename="../../ui/main_window.cpp" line="554"/>
         <source>Encoding the video…</source>
         <translation>Codificando el vídeo…</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="506"/>
+        <location filename="../../ui/main_window.cpp" line="564"/>
         <source>Wrote %1 (%2 frames).</source>
         <translation>Escrito %1 (%2 fotogramas).</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="512"/>
+        <location filename="../../ui/main_window.cpp" line="570"/>
         <source>The catalogue is sound.</source>
         <translation>El catálogo está bien.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="521"/>
+        <location filename="../../ui/main_window.cpp" line="579"/>
         <source>Back up the catalogue</source>
         <translation>Copia de seguridad del catálogo</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="527"/>
+        <location filename="../../ui/main_window.cpp" line="585"/>
         <source>Backed up to %1.</source>
         <translation>Copia en %1.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="534"/>
+        <location filename="../../ui/main_window.cpp" line="592"/>
         <source>The catalogue is compacted.</source>
         <translation>El catálogo está compactado.</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="539"/>
+        <location filename="../../ui/main_window.cpp" line="597"/>
         <source>About Catenaria</source>
         <translation>Acerca de Catenaria</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="540"/>
+        <location filename="../../ui/main_window.cpp" line="598"/>
         <source>&lt;b&gt;Catenaria&lt;/b&gt; %1&lt;br&gt;Pantograph–catenary dynamic interaction, after the INDICA tool (Benet et al.). Catalogue: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="543"/>
+        <location filename="../../ui/main_window.cpp" line="601"/>
         <source>none</source>
         <translation>ninguno</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="550"/>
+        <location filename="../../ui/main_window.cpp" line="608"/>
         <source>Catenaria — %1[*]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="575"/>
+        <location filename="../../ui/main_window.cpp" line="633"/>
         <source>Unsaved changes</source>
         <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="576"/>
+        <location filename="../../ui/main_window.cpp" line="634"/>
         <source>The case %1 has unsaved changes. Save them?</source>
         <translation>El caso %1 tiene cambios sin guardar. ¿Guardarlos?</translation>
     </message>
@@ -806,12 +806,12 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../../ui/animation_frame.cpp" line="150"/>
+        <location filename="../../ui/animation_frame.cpp" line="140"/>
         <source>%1   t = %2 s   x = %3 m   vertical exaggeration × %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/animation_frame.cpp" line="195"/>
+        <location filename="../../ui/animation_frame.cpp" line="185"/>
         <source>contact force of pantograph 1, filtered [N] along the line</source>
         <translation>fuerza de contacto del pantógrafo 1, filtrada [N] a lo largo de la línea</translation>
     </message>
@@ -837,167 +837,167 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="74"/>
+        <location filename="../../ui/diagrams.cpp" line="91"/>
         <source>Efforts — contact force along the line</source>
         <translation>Esfuerzos — fuerza de contacto a lo largo de la línea</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="75"/>
-        <location filename="../../ui/diagrams.cpp" line="106"/>
+        <location filename="../../ui/diagrams.cpp" line="92"/>
+        <location filename="../../ui/diagrams.cpp" line="127"/>
         <source>position of the pantograph [m]</source>
         <translation>posición del pantógrafo [m]</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="75"/>
+        <location filename="../../ui/diagrams.cpp" line="92"/>
         <source>contact force [N]</source>
         <translation>fuerza de contacto [N]</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="83"/>
+        <location filename="../../ui/diagrams.cpp" line="102"/>
         <source>pantograph %1 raw</source>
         <translation>pantógrafo %1 sin filtrar</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="87"/>
+        <location filename="../../ui/diagrams.cpp" line="107"/>
         <source>pantograph %1, 0–%2 Hz</source>
         <translation>pantógrafo %1, 0–%2 Hz</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="93"/>
+        <location filename="../../ui/diagrams.cpp" line="114"/>
         <source>pantograph %1, wire %2</source>
         <translation>pantógrafo %1, hilo %2</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="105"/>
+        <location filename="../../ui/diagrams.cpp" line="126"/>
         <source>Elevation — contact point height</source>
         <translation>Elevación — altura del punto de contacto</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="106"/>
+        <location filename="../../ui/diagrams.cpp" line="127"/>
         <source>height [m]</source>
         <translation>altura [m]</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="111"/>
+        <location filename="../../ui/diagrams.cpp" line="132"/>
         <source>static contact wire %1</source>
         <translation>hilo de contacto %1 en reposo</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="121"/>
+        <location filename="../../ui/diagrams.cpp" line="142"/>
         <source>contact point, pantograph %1</source>
         <translation>punto de contacto, pantógrafo %1</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="129"/>
+        <location filename="../../ui/diagrams.cpp" line="150"/>
         <source>Distribution of forces in the evaluation window</source>
         <translation>Distribución de fuerzas en la ventana de evaluación</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="130"/>
-        <location filename="../../ui/diagrams.cpp" line="190"/>
+        <location filename="../../ui/diagrams.cpp" line="151"/>
+        <location filename="../../ui/diagrams.cpp" line="211"/>
         <source>contact force, filtered [N]</source>
         <translation>fuerza de contacto filtrada [N]</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="130"/>
+        <location filename="../../ui/diagrams.cpp" line="151"/>
         <source>probability density [1/N]</source>
         <translation>densidad de probabilidad [1/N]</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="156"/>
+        <location filename="../../ui/diagrams.cpp" line="177"/>
         <source>pantograph 1, %1 samples</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="169"/>
+        <location filename="../../ui/diagrams.cpp" line="190"/>
         <source>normal fit: Fm %1 N, σ %2 N</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="177"/>
+        <location filename="../../ui/diagrams.cpp" line="198"/>
         <source>Fm − 3σ = %1 N   Fm = %2 N   Fm + 3σ = %3 N</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="188"/>
-        <location filename="../../ui/diagrams.cpp" line="317"/>
+        <location filename="../../ui/diagrams.cpp" line="209"/>
+        <location filename="../../ui/diagrams.cpp" line="338"/>
         <source>Effort / elevation</source>
         <translation>Esfuerzo / elevación</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="189"/>
+        <location filename="../../ui/diagrams.cpp" line="210"/>
         <source>contact point above its static height [mm]</source>
         <translation>punto de contacto sobre su altura estática [mm]</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="207"/>
+        <location filename="../../ui/diagrams.cpp" line="228"/>
         <source>pantograph %1</source>
         <translation>pantógrafo %1</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="234"/>
-        <location filename="../../ui/diagrams.cpp" line="319"/>
+        <location filename="../../ui/diagrams.cpp" line="255"/>
+        <location filename="../../ui/diagrams.cpp" line="340"/>
         <source>Position / time</source>
         <translation>Posición / tiempo</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="234"/>
-        <location filename="../../ui/diagrams.cpp" line="280"/>
+        <location filename="../../ui/diagrams.cpp" line="255"/>
+        <location filename="../../ui/diagrams.cpp" line="301"/>
         <source>time [s]</source>
         <translation>tiempo [s]</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="235"/>
+        <location filename="../../ui/diagrams.cpp" line="256"/>
         <source>height above the datum [mm]</source>
         <translation>altura sobre la referencia [mm]</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="249"/>
+        <location filename="../../ui/diagrams.cpp" line="270"/>
         <source>pantograph %1 head</source>
         <translation>pantógrafo %1, cabeza</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="250"/>
+        <location filename="../../ui/diagrams.cpp" line="271"/>
         <source>pantograph %1 mass %2</source>
         <translation>pantógrafo %1, masa %2</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="269"/>
+        <location filename="../../ui/diagrams.cpp" line="290"/>
         <source>contact wire at support x = %1 m</source>
         <translation>hilo de contacto en el apoyo x = %1 m</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="279"/>
+        <location filename="../../ui/diagrams.cpp" line="300"/>
         <source>position along the line [m]</source>
         <translation>posición a lo largo de la línea [m]</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="294"/>
+        <location filename="../../ui/diagrams.cpp" line="315"/>
         <source>uplift [mm]</source>
         <translation>elevación [mm]</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="311"/>
+        <location filename="../../ui/diagrams.cpp" line="332"/>
         <source>Efforts</source>
         <translation>Esfuerzos</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="313"/>
+        <location filename="../../ui/diagrams.cpp" line="334"/>
         <source>Elevation</source>
         <translation>Elevación</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="315"/>
+        <location filename="../../ui/diagrams.cpp" line="336"/>
         <source>Distribution of forces</source>
         <translation>Distribución de fuerzas</translation>
     </message>
     <message>
-        <location filename="../../ui/diagrams.cpp" line="384"/>
+        <location filename="../../ui/diagrams.cpp" line="405"/>
         <source>%1: the diagram cannot be written.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../ui/main_window.cpp" line="52"/>
+        <location filename="../../ui/main_window.cpp" line="57"/>
         <source>edit</source>
         <translation>edición</translation>
     </message>

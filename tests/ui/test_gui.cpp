@@ -10,6 +10,7 @@
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
@@ -137,6 +138,9 @@ TEST_CASE("bad input is refused with its message and edits can be undone", "[ui]
     auto* run = child<QPushButton>(w, "runButton");
     CHECK_FALSE(run->isEnabled());
     CHECK(child<QLabel>(w, "caseProblems")->text().contains("operation: speed must be positive."));
+    // ... and beside the field itself: its frame and tooltip, and its tab.
+    CHECK(speed->toolTip() == "operation: speed must be positive.");
+    CHECK(w.editor()->tabs()->tabBar()->tabTextColor(3) == QColor("#b00020"));
     test::saveScreenshot(w, "editor_invalid_speed");
     w.runCase();  // refused, with the message
     CHECK(w.lastMessage().contains("speed must be positive"));
