@@ -114,12 +114,7 @@ int commandLinkage(int argc, char** argv) {
             const auto eqh = linkage::equivalentAt(l, a0);
             if (!(eqh.k_D > 0.0) || !(eqh.F > 0.0))
                 continue;  // no stable lumped model there
-            SimulationCase c = en50318Case(250.0);
-            c.catenaries[0].spans.resize(4);
-            c.operation = {kmhToMs(250.0), 10.0, 230.0};
-            c.evaluation = {60.0, 180.0, 20.0, {60.0, 120.0, 180.0}};
-            c.solver.maxElementLength = 0.5;
-            c.solver.snapshotRate = 0.0;
+            SimulationCase c = en50318ShortLine(250.0);
             c.train[0].type = linkage::lumpedPantograph(l, eqh);
             const auto lin = dynamics::runSimulation(c);
             c.train[0].type.linkage = shared;

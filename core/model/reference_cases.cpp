@@ -112,6 +112,20 @@ SimulationCase en50318Case(double speedKmh) {
     return c;
 }
 
+SimulationCase en50318ShortLine(double speedKmh, int spans) {
+    SimulationCase c = en50318Case(250.0);
+    c.name = "en50318-2002-short";
+    c.catenaries[0].spans.resize(spans);
+    c.operation = {kmhToMs(speedKmh), 10.0, 60.0 * spans - 10.0};
+    std::vector<double> inner;
+    for (int s = 1; s < spans; ++s)
+        inner.push_back(60.0 * s);
+    c.evaluation = {60.0, 60.0 * (spans - 1), 20.0, inner};
+    c.solver.maxElementLength = 0.5;
+    c.solver.snapshotRate = 0.0;
+    return c;
+}
+
 SimulationCase overlapCase(int spans, int overlapSpans, double rise, int pantographs,
                            double spacing, double speedKmh) {
     if (spans < overlapSpans + 1 || overlapSpans < 1 || pantographs < 1 || pantographs > 4)

@@ -12,6 +12,10 @@ namespace catenaria {
 // run (start 10 m, stop 590 m, window 240–360 m, 20 Hz filter, penalty 50 kN/m).
 SimulationCase en50318Case(double speedKmh);
 
+// The reference case cut to `spans` spans (the first and last one not evaluated), 0.5 m
+// elements, no snapshots: the quick line of the tests and comparisons.
+SimulationCase en50318ShortLine(double speedKmh, int spans = 4);
+
 Catenary en50318Catenary();
 PantographType en50318Pantograph();
 

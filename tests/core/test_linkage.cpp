@@ -157,12 +157,7 @@ TEST_CASE("the nonlinear frame runs as a pantograph of the dynamic solver",
     auto l = std::make_shared<Linkage>(exampleLinkage());
     for (double height : {1.6, 1.9, 2.2}) {
         const Equivalent e = equivalentAt(*l, alphaForHeight(*l, height));
-        SimulationCase c = en50318Case(250.0);
-        c.catenaries[0].spans.resize(4);
-        c.operation = {kmhToMs(250.0), 10.0, 230.0};
-        c.evaluation = {60.0, 180.0, 20.0, {60.0, 120.0, 180.0}};
-        c.solver.maxElementLength = 0.5;
-        c.solver.snapshotRate = 0.0;
+        SimulationCase c = en50318ShortLine(250.0);
         c.train[0].type = lumpedPantograph(*l, e);
         const auto linear = dynamics::runSimulation(c);
         c.train[0].type.linkage = l;

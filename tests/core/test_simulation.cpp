@@ -18,13 +18,7 @@ namespace {
 
 // A short EN 50318 line (3 spans) to keep the runs quick.
 SimulationCase shortCase(double speedKmh) {
-    SimulationCase c = en50318Case(250.0);
-    c.catenaries[0].spans.resize(4);
-    c.operation = {kmhToMs(speedKmh), 10.0, 230.0};
-    c.evaluation = {60.0, 180.0, 20.0, {60.0, 120.0, 180.0}};
-    c.solver.maxElementLength = 0.5;
-    c.solver.snapshotRate = 0.0;
-    return c;
+    return en50318ShortLine(speedKmh);
 }
 
 }  // namespace

@@ -24,11 +24,7 @@ namespace {
 // A short run (3 spans) with snapshots at 25 per second.
 const std::pair<SimulationCase, dynamics::SimulationResult>& shortRun() {
     static const auto run = [] {
-        SimulationCase c = en50318Case(250.0);
-        c.catenaries[0].spans.resize(4);
-        c.operation = {kmhToMs(250.0), 10.0, 230.0};
-        c.evaluation = {60.0, 180.0, 20.0, {60.0, 120.0, 180.0}};
-        c.solver.maxElementLength = 0.5;
+        SimulationCase c = en50318ShortLine(250.0);
         c.solver.snapshotRate = 25.0;
         return std::make_pair(c, dynamics::runSimulation(c));
     }();
