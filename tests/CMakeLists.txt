@@ -56,4 +56,4 @@ set_tests_properties(core_is_qt_free_detects_qt PROPERTIES LABELS core WILL_FAIL
 file(GLOB VALIDATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
 add_executable(validation_tests ${VALIDATION_TESTS})
 target_link_libraries(validation_tests PRIVATE catenaria_core Catch2::Catch2WithMain)
-catch_discover_tests(validation_tests PROPERTIES LABELS "core;slow")
+catch_discover_tests(validation_tests PROPERTIES LABELS slow)
