@@ -112,6 +112,7 @@ int commandBench(int argc, char** argv) {
         return benchIndica(a.flag("--json"));
     const BenchRun runs[] = {
         {"implicit, converged (0.5 m, 0.5 ms)", Integrator::Implicit, 0.5, 5e-4},
+        {"implicit, halving test passed by 0.9 % (0.5 m, 1 ms)", Integrator::Implicit, 0.5, 1e-3},
         {"implicit, code-to-code grid (0.25 m, 0.5 ms)", Integrator::Implicit, 0.25, 5e-4},
         {"explicit, converged (0.25 m, 0.9 x stable step)", Integrator::Explicit, 0.25, 0.0},
     };
