@@ -73,8 +73,6 @@ class CaseEdit : public QUndoCommand {
     bool m_first = true;
 };
 
-std::shared_ptr<const dynamics::SimulationResult> g_last;  // the newest result of this session
-
 }  // namespace
 
 MainWindow::MainWindow(const QString& cataloguePath, QWidget* parent) : QMainWindow(parent) {
@@ -129,7 +127,6 @@ MainWindow::MainWindow(const QString& cataloguePath, QWidget* parent) : QMainWin
     });
     connect(m_runner, &RunController::finished, this,
             [this](std::shared_ptr<const dynamics::SimulationResult> r) {
-                g_last = r;
                 m_run->setEnabled(true);
                 m_cancel->setEnabled(false);
                 m_progress->setValue(1000);
@@ -140,7 +137,13 @@ MainWindow::MainWindow(const QString& cataloguePath, QWidget* parent) : QMainWin
                     m_catalogue->caseNames().contains(QString::fromStdString(c.name)) &&
                     !m_catalogue->saveResult(QString::fromStdString(c.name), c, *r, &error))
                     say(error, true);
+                // A new run of the same case is overlaid on its previous result.
+                const auto previous = m_lastResultCase == c.name ? m_lastResult : nullptr;
+                m_lastResult = r;
+                m_lastResultCase = c.name;
                 m_results->setRun(c, r);
+                if (previous)
+                    m_results->overlay(previous, tr("previous result of this case"));
                 m_results->show();
                 say(tr("Run finished: Fm %1 N, σ %2 N.")
                         .arg(r->pantographs[0].totalStats.mean, 0, 'f', 1)
@@ -273,9 +276,8 @@ bool MainWindow::openCase(const QString& name) {
     if (const auto series = m_catalogue->lastTimeSeries(name, &e2))
         if (auto r = db::resultFromSeries(*c, *series)) {
             auto shared = std::make_shared<const dynamics::SimulationResult>(std::move(*r));
-            g_last = shared;
-            m_previous = shared;
-            m_previousCase = c->name;
+            m_lastResult = shared;
+            m_lastResultCase = c->name;
             m_results->setRun(*c, shared);
             m_results->show();
         }
@@ -534,19 +536,19 @@ void MainWindow::exportCase() {
 }
 
 void MainWindow::exportReport() {
-    if (!g_last)
+    if (!m_lastResult)
         return say(tr("Run the case first: the report describes a result."), true);
     const QString path = QFileDialog::getSaveFileName(this, tr("Export report"), "report.pdf");
     QString error;
     ReportInfo info;
     if (!path.isEmpty())
-        writeReport(m_editor->currentCase(), *g_last, path, &info, &error)
+        writeReport(m_editor->currentCase(), *m_lastResult, path, &info, &error)
             ? say(tr("Wrote %1 (%2 pages).").arg(path).arg(info.pages))
             : say(error, true);
 }
 
 void MainWindow::exportVideo() {
-    if (!g_last)
+    if (!m_lastResult)
         return say(tr("Run the case first: the video shows a result."), true);
     const QString path = QFileDialog::getSaveFileName(this, tr("Export video"), "animation.mp4");
     if (path.isEmpty())
@@ -555,8 +557,8 @@ void MainWindow::exportVideo() {
     progress.setWindowModality(Qt::WindowModal);
     QString error;
     VideoReport rep;
-    const bool ok = ui::exportVideo(m_editor->currentCase(), *g_last, path, VideoOptions{}, &rep,
-                                    &error, [&](long done, long all) {
+    const bool ok = ui::exportVideo(m_editor->currentCase(), *m_lastResult, path, VideoOptions{},
+                                    &rep, &error, [&](long done, long all) {
                                         progress.setValue(static_cast<int>(1000 * done / all));
                                         QApplication::processEvents();
                                         return !progress.wasCanceled();

@@ -83,8 +83,8 @@ class MainWindow : public QMainWindow {
     bool m_modified = false;
     QString m_lastMessage;
     std::shared_ptr<const dynamics::SimulationResult>
-        m_previous;  // overlaid on the next run of the same case
-    std::string m_previousCase;
+        m_lastResult;  // the newest result: exports, overlaid on the next run of its case
+    std::string m_lastResultCase;
 };
 
 }  // namespace catenaria::ui

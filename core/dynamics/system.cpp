@@ -54,21 +54,9 @@ System::System(const SimulationCase& c, const statics::LineStatics& st, MassMatr
             appendShifted(cs.matrices.mass, o, cat.rayleighAlpha, ct);
         }
         // Droppers: tension-only corrections on top of the linear bar in K.
-        const auto& mesh = *cs.mesh;
-        for (std::size_t d = 0; d < mesh.droppers().size(); ++d) {
-            const auto& md = mesh.droppers()[d];
-            NonlinearElement e;
-            const int mw = mesh.dof(md.node, fem::Wire::Messenger, false);
-            const int cw = mesh.dof(md.node, fem::Wire::Contact, false);
-            if (mw >= 0)
-                e.b.index.push_back(o + mw), e.b.value.push_back(1.0);
-            if (cw >= 0)
-                e.b.index.push_back(o + cw), e.b.value.push_back(-1.0);
-            e.law = {LawKind::Dropper, cs.design.droppers[d].stiffness,
-                     cs.design.droppers[d].preload};
-            e.cacheKey = static_cast<int>(m_droppers.size());
-            m_droppers.push_back(e);
-        }
+        const auto drops =
+            statics::dropperElements(*cs.mesh, cs.design, o, static_cast<int>(m_droppers.size()));
+        m_droppers.insert(m_droppers.end(), drops.begin(), drops.end());
     }
     m_f = Vector::Zero(m_size);
     for (std::size_t p = 0; p < c.train.size(); ++p) {

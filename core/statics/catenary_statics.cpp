@@ -189,6 +189,27 @@ fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::str
     return design;
 }
 
+std::vector<dynamics::NonlinearElement> dropperElements(const fem::CatenaryMesh& mesh,
+                                                        const fem::CatenaryDesign& design,
+                                                        int offset, int firstKey) {
+    std::vector<dynamics::NonlinearElement> out;
+    for (std::size_t d = 0; d < mesh.droppers().size(); ++d) {
+        const auto& md = mesh.droppers()[d];
+        dynamics::NonlinearElement e;
+        const int mw = mesh.dof(md.node, Wire::Messenger, false);
+        const int cw = mesh.dof(md.node, Wire::Contact, false);
+        if (mw >= 0)
+            e.b.index.push_back(offset + mw), e.b.value.push_back(1.0);
+        if (cw >= 0)
+            e.b.index.push_back(offset + cw), e.b.value.push_back(-1.0);
+        e.law = {dynamics::LawKind::Dropper, design.droppers[d].stiffness,
+                 design.droppers[d].preload};
+        e.cacheKey = firstKey + static_cast<int>(d);
+        out.push_back(std::move(e));
+    }
+    return out;
+}
+
 StaticCheck checkAssembledStatics(const fem::CatenaryMesh& mesh,
                                   const fem::CatenaryDesign& design) {
     const auto m = fem::assembleCatenary(mesh, design);

@@ -17,6 +17,7 @@
 
 #include "fem/catenary_assembly.hpp"
 #include "fem/catenary_mesh.hpp"
+#include "nonlinear/active_set.hpp"
 
 namespace catenaria::statics {
 
@@ -33,6 +34,12 @@ fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::str
 
 // Solves the assembled catenary with the designed droppers under gravity.
 StaticCheck checkAssembledStatics(const fem::CatenaryMesh& mesh, const fem::CatenaryDesign& design);
+
+// The tension-only droppers of a catenary as non-linear elements (b = e_messenger − e_contact,
+// law x = max(0, −P − k·s)), DOF indices shifted by `offset`; cache keys from `firstKey` on.
+std::vector<dynamics::NonlinearElement> dropperElements(const fem::CatenaryMesh& mesh,
+                                                        const fem::CatenaryDesign& design,
+                                                        int offset = 0, int firstKey = 0);
 
 // Solves K y = f for the unknown DOFs with the prescribed ones held at their values; returns
 // the full vector, and the reactions (K y − f) at the prescribed DOFs.

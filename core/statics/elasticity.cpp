@@ -1,5 +1,7 @@
 #include "statics/elasticity.hpp"
 
+#include "statics/catenary_statics.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -37,22 +39,8 @@ ElasticityCurve contactWireElasticity(const fem::CatenaryMesh& mesh,
              xs.end());
 
     // Tension-only droppers for the large-force option (nonlinear/active_set.hpp).
-    std::vector<dynamics::NonlinearElement> droppers;
-    if (force > 0.0)
-        for (std::size_t i = 0; i < mesh.droppers().size(); ++i) {
-            const auto& md = mesh.droppers()[i];
-            dynamics::NonlinearElement e;
-            const int mw = mesh.dof(md.node, fem::Wire::Messenger, false);
-            const int cw = mesh.dof(md.node, fem::Wire::Contact, false);
-            if (mw >= 0)
-                e.b.index.push_back(mw), e.b.value.push_back(1.0);
-            if (cw >= 0)
-                e.b.index.push_back(cw), e.b.value.push_back(-1.0);
-            e.law = {dynamics::LawKind::Dropper, design->droppers[i].stiffness,
-                     design->droppers[i].preload};
-            e.cacheKey = static_cast<int>(i);
-            droppers.push_back(e);
-        }
+    const std::vector<dynamics::NonlinearElement> droppers =
+        force > 0.0 ? dropperElements(mesh, *design) : std::vector<dynamics::NonlinearElement>{};
     dynamics::ActiveSetSolver active([&factor](fem::Vector& v) { factor.solveInPlace(v); },
                                      mesh.dofCount(), 1.0);
     std::vector<char> set;

@@ -109,6 +109,20 @@ TEST_CASE("a case edited through the widgets runs in the worker and shows its re
     CHECK(w.editor()->currentCase().description ==
           "INDICA test 4 with two pantographs at 220 km/h");
     CHECK(w.lastMessage().contains("last result"));
+    // ... and shows it: the diagrams of the stored result, its statistics as computed then
+    // (float32 storage: to 0.05 N).
+    CHECK(res->statistics()->item(1, 1)->text().toDouble() ==
+          Approx(direct.pantographs[0].totalStats.sigma).margin(0.05));
+    for (int i = 0; i < 5; ++i)
+        CHECK(res->plot(i)->plottableCount() > 0);
+    test::saveScreenshot(*res, "results_reopened");
+    // Recomputing gives a new result, overlaid on the previous one.
+    w.runCase();
+    REQUIRE(waitForRun(w));
+    bool overlaid = false;
+    for (int g = 0; g < res->plot(0)->graphCount(); ++g)
+        overlaid |= res->plot(0)->graph(g)->name() == "previous result of this case";
+    CHECK(overlaid);
 }
 
 TEST_CASE("a run can be cancelled and leaves the case as it was", "[ui][gui]") {
