@@ -16,6 +16,7 @@
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
 #include "model/validation.hpp"
+#include "process_memory.hpp"
 
 namespace {
 
@@ -69,6 +70,7 @@ int usageError(const std::string& msg) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    catenaria::app::keepFreedMemoryForReuse();
     using namespace catenaria::cli;
     const std::string cmd = argc >= 2 ? argv[1] : "";
     // `run` renders diagrams (and the report and video): it needs a QApplication, on Qt's

@@ -2,10 +2,12 @@
 #include <QApplication>
 #include <QCommandLineParser>
 
+#include "process_memory.hpp"
 #include "ui/language.hpp"
 #include "ui/main_window.hpp"
 
 int main(int argc, char** argv) {
+    catenaria::app::keepFreedMemoryForReuse();
     QApplication app(argc, argv);
     QApplication::setOrganizationName("Catenaria");
     QApplication::setApplicationName("Catenaria");

@@ -18,6 +18,7 @@ using Triplets = std::vector<Eigen::Triplet<double>>;
 namespace {
 
 void appendShifted(const SparseMatrix& a, int offset, double scale, Triplets& t) {
+    t.reserve(t.size() + static_cast<std::size_t>(a.nonZeros()));
     for (int c = 0; c < a.outerSize(); ++c)
         for (SparseMatrix::InnerIterator it(a, c); it; ++it)
             t.emplace_back(it.row() + offset, c + offset, scale * it.value());

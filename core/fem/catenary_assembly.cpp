@@ -1,5 +1,6 @@
 #include "fem/catenary_assembly.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fem/beam_element.hpp"
@@ -10,10 +11,14 @@ namespace {
 
 using Triplets = std::vector<Eigen::Triplet<double>>;
 
-void addBeam(const CatenaryMesh& mesh, Wire wire, const CatenaryWire& w, Triplets& k, Triplets& m,
+// m == nullptr: no mass matrices (the statics), the weight still enters the load.
+void addBeam(const CatenaryMesh& mesh, Wire wire, const CatenaryWire& w, Triplets& k, Triplets* m,
              Vector& lumped, Vector& load, int first = 0, int last = -1) {
     if (last < 0)
         last = mesh.nodeCount() - 1;
+    k.reserve(k.size() + 16 * static_cast<std::size_t>(std::max(0, last - first)));
+    if (m)
+        m->reserve(m->size() + 16 * static_cast<std::size_t>(std::max(0, last - first)));
     for (int e = first; e < last; ++e) {
         const double h = mesh.elementLength(e);
         const Matrix4 ke = bendingStiffness(w.type.ei, h) + geometricStiffness(w.tension, h);
@@ -25,7 +30,8 @@ void addBeam(const CatenaryMesh& mesh, Wire wire, const CatenaryWire& w, Triplet
         for (int i = 0; i < 4; ++i) {
             for (int j = 0; j < 4; ++j) {
                 k.emplace_back(idx[i], idx[j], ke(i, j));
-                m.emplace_back(idx[i], idx[j], me(i, j));
+                if (m)
+                    m->emplace_back(idx[i], idx[j], me(i, j));
             }
             lumped[idx[i]] += ml[i];
             load[idx[i]] += fe[i];
@@ -34,10 +40,11 @@ void addBeam(const CatenaryMesh& mesh, Wire wire, const CatenaryWire& w, Triplet
 }
 
 // A point mass on a translational DOF: mass matrices and its weight.
-void addPointMass(int dof, double mass, Triplets& m, Vector& lumped, Vector& load) {
+void addPointMass(int dof, double mass, Triplets* m, Vector& lumped, Vector& load) {
     if (mass == 0.0)
         return;
-    m.emplace_back(dof, dof, mass);
+    if (m)
+        m->emplace_back(dof, dof, mass);
     lumped[dof] += mass;
     load[dof] -= mass * kGravity;
 }
@@ -48,7 +55,8 @@ CatenaryMatrices assembleCatenary(const CatenaryMesh& mesh, const CatenaryDesign
                                   AssemblyTerms terms) {
     const Catenary& cat = mesh.catenary();
     const int nFull = mesh.fullDofCount();
-    Triplets kt, mt;
+    Triplets kt, mtStore;
+    Triplets* mt = terms.dynamicMatrices ? &mtStore : nullptr;
     Vector lumped = Vector::Zero(nFull), load = Vector::Zero(nFull);
 
     if (terms.contactWire)
@@ -111,11 +119,12 @@ CatenaryMatrices assembleCatenary(const CatenaryMesh& mesh, const CatenaryDesign
     CatenaryMatrices out;
     out.fullStiffness.resize(nFull, nFull);
     out.fullStiffness.setFromTriplets(kt.begin(), kt.end());
-    SparseMatrix fullMass(nFull, nFull);
-    fullMass.setFromTriplets(mt.begin(), mt.end());
     out.fullLoad = load;
-
     out.freeToFull = mesh.freeToFull();
+    if (!terms.dynamicMatrices)
+        return out;
+    SparseMatrix fullMass(nFull, nFull);
+    fullMass.setFromTriplets(mtStore.begin(), mtStore.end());
     out.stiffness = selectBlock(out.fullStiffness, out.freeToFull, out.freeToFull);
     out.mass = selectBlock(fullMass, out.freeToFull, out.freeToFull);
     out.lumpedMass.resize(static_cast<int>(out.freeToFull.size()));
@@ -131,7 +140,26 @@ SparseMatrix selectBlock(const SparseMatrix& a, const std::vector<int>& rows,
         rowMap[rows[i]] = static_cast<int>(i);
     for (std::size_t j = 0; j < cols.size(); ++j)
         colMap[cols[j]] = static_cast<int>(j);
+    SparseMatrix out(static_cast<int>(rows.size()), static_cast<int>(cols.size()));
+    if (std::is_sorted(rows.begin(), rows.end()) && std::is_sorted(cols.begin(), cols.end()) &&
+        a.isCompressed()) {
+        // Increasing maps keep each column's rows in order: fill the compressed storage directly.
+        long nnz = 0;
+        for (int c : cols)
+            for (SparseMatrix::InnerIterator it(a, c); it; ++it)
+                nnz += rowMap[it.row()] >= 0;
+        out.reserve(nnz);
+        for (std::size_t j = 0; j < cols.size(); ++j) {
+            out.startVec(static_cast<int>(j));
+            for (SparseMatrix::InnerIterator it(a, cols[j]); it; ++it)
+                if (rowMap[it.row()] >= 0)
+                    out.insertBack(rowMap[it.row()], static_cast<int>(j)) = it.value();
+        }
+        out.finalize();
+        return out;
+    }
     Triplets t;
+    t.reserve(static_cast<std::size_t>(a.nonZeros()));
     for (int c = 0; c < a.outerSize(); ++c) {
         if (colMap[c] < 0)
             continue;
@@ -139,7 +167,6 @@ SparseMatrix selectBlock(const SparseMatrix& a, const std::vector<int>& rows,
             if (rowMap[it.row()] >= 0)
                 t.emplace_back(rowMap[it.row()], colMap[c], it.value());
     }
-    SparseMatrix out(static_cast<int>(rows.size()), static_cast<int>(cols.size()));
     out.setFromTriplets(t.begin(), t.end());
     return out;
 }

@@ -55,12 +55,16 @@ struct AssemblyTerms {
     bool droppers = true;
     bool supportSprings = true;
     bool stitchWires = true;  // stitch wires, with the upper clamps of their droppers
+    // The mass matrices and the free-DOF blocks (stiffness, mass, lumped mass). The statics need
+    // only fullStiffness and fullLoad: without these the assembly allocates about a third.
+    bool dynamicMatrices = true;
 };
 
 CatenaryMatrices assembleCatenary(const CatenaryMesh& mesh, const CatenaryDesign& design,
                                   AssemblyTerms terms = {});
 
-// Selects the rows/columns `rows` × `cols` of a full matrix.
+// Selects the rows/columns `rows` × `cols` of a full matrix (built column by column, without a
+// triplet list, when both index lists are increasing, as the mesh's are).
 SparseMatrix selectBlock(const SparseMatrix& a, const std::vector<int>& rows,
                          const std::vector<int>& cols);
 

@@ -137,12 +137,12 @@ fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::str
     for (int round = 0; round < 20; ++round) {
         // 1. Contact wire held at the droppers: reactions = preloads.
         const auto cwm = fem::assembleCatenary(
-            mesh, design, fem::AssemblyTerms{true, false, false, false, false});
+            mesh, design, fem::AssemblyTerms{true, false, false, false, false, false});
         cwState = solvePrescribed(cwm.fullStiffness, cwm.fullLoad, cwUnknown, cwPrescribed,
                                   cwValues, &cwReact);
         // 2. Messenger held at the supports, loaded by the preloads.
-        auto mwm = fem::assembleCatenary(mesh, design,
-                                         fem::AssemblyTerms{false, true, false, false, true});
+        auto mwm = fem::assembleCatenary(
+            mesh, design, fem::AssemblyTerms{false, true, false, false, true, false});
         std::size_t pi = 0;
         for (std::size_t i = 0; i < drops.size(); ++i) {
             while (cwPrescribed[pi] != fullIndex(drops[i].node, Wire::Contact, false))
@@ -248,7 +248,9 @@ std::vector<dynamics::NonlinearElement> dropperElements(const fem::CatenaryMesh&
 
 StaticCheck checkAssembledStatics(const fem::CatenaryMesh& mesh,
                                   const fem::CatenaryDesign& design) {
-    const auto m = fem::assembleCatenary(mesh, design);
+    fem::AssemblyTerms terms;
+    terms.dynamicMatrices = false;
+    const auto m = fem::assembleCatenary(mesh, design, terms);
     std::vector<int> prescribed;
     std::vector<char> isFree(mesh.fullDofCount(), 0);
     for (int i : m.freeToFull)
