@@ -56,7 +56,8 @@ class Newmark final : public TimeIntegrator {
                 m_extra.value[k] *= 1.0 - c3 * m_gb[m_extra.row[k]];
             m_pq = m_ra.array() - m_gb.array() * (c0 + c3 * m_ra.array());
         }
-        m_solver.reset([this](Vector& v) { m_factor.solveInPlace(v); }, sys.size(), w);
+        // Influence columns by local substitutions where K_eff's columns decay (active_set.hpp).
+        m_solver.reset([this](Vector& v) { m_factor.solveInPlace(v); }, keff, w);
         m_elements = sys.droppers();
         m_nDroppers = static_cast<int>(m_elements.size());
         contacts(s.t, m_contacts);
@@ -254,7 +255,8 @@ Vector staticEquilibrium(const SecondOrderSystem& sys, const ContactProvider& co
     linalg::SparseFactor f;
     if (!f.factorize(sys.stiffness()))
         throw RunError("the system's stiffness matrix is not positive definite.");
-    ActiveSetSolver solver([&f](Vector& v) { f.solveInPlace(v); }, sys.size(), 1.0);
+    // K's columns do not decay: the solver measures that and takes full solves.
+    ActiveSetSolver solver([&f](Vector& v) { f.solveInPlace(v); }, sys.stiffness(), 1.0);
     std::vector<NonlinearElement> el = sys.droppers(), cs;
     const std::size_t nd = el.size();
     contacts(0.0, cs);

@@ -11,10 +11,25 @@ namespace catenaria::dynamics {
 // contraction into fused multiply-adds): each sum is formed in the same order as the plain
 // summed-window iteration it replaced, so the results are the same bit for bit.
 
+namespace {
+
+// Local columns only for thin bands (the factorization is O(n·w²); catenaries have w ≈ 7).
+constexpr int kLocalBandwidth = 32;
+// A row counts as decayed below this fraction of the column's largest entry; 1000× below the
+// cut at which a column's window ends, so the rows left out cannot move that window.
+constexpr double kDecayed = 1e-21;
+constexpr double kCut = 1e-18;
+
+}  // namespace
+
 void ActiveSetSolver::reset(Solve solve, int size, double scale) {
     m_solve = std::move(solve);
     m_size = size;
     m_scale = scale;
+    m_local = false;
+    m_band = linalg::BandedLdlt();
+    m_localColumns = 0;
+    m_work.setZero(size);  // kept zero between columns
     m_columnSlot.assign(size, -1);
     m_columns.clear();
     m_fixed.clear();
@@ -23,34 +38,117 @@ void ActiveSetSolver::reset(Solve solve, int size, double scale) {
     m_ptr.clear();
 }
 
+void ActiveSetSolver::reset(Solve solve, const Eigen::SparseMatrix<double>& a, double scale) {
+    reset(std::move(solve), static_cast<int>(a.rows()), scale);
+    m_local = linalg::BandedLdlt::bandwidthOf(a) <= kLocalBandwidth && m_band.factorize(a);
+    if (!m_local)
+        m_band = linalg::BandedLdlt();
+}
+
+bool ActiveSetSolver::localColumn(int k, int& lo, int& hi) {
+    const int n = m_size, w = m_band.bandwidth();
+    const double* l = m_band.lower().data();
+    const double* invD = m_band.inverseDiagonal().data();
+    double* x = m_work.data();
+    // Farther than this either way and the column is taken as not decaying.
+    const int reach = std::max(n / 8, 256);
+    // Forward, y = L⁻¹eₖ: row i needs rows i − w … i − 1 only, so once w consecutive rows are
+    // decayed, so is the rest (the recurrence of a decaying column does not grow again).
+    x[k] = 1.0;
+    double top = 1.0;
+    int i = k + 1;
+    for (int quiet = 0; i < n && quiet < w; ++i) {
+        if (i - k > reach) {
+            std::fill(x + k, x + i, 0.0);
+            return false;
+        }
+        const double* li = l + static_cast<std::size_t>(i) * w;
+        double s = 0.0;
+        for (int j = std::max(k, i - w); j < i; ++j)
+            s -= li[j - i + w] * x[j];
+        x[i] = s;
+        top = std::max(top, std::abs(s));
+        quiet = std::abs(s) <= kDecayed * top ? quiet + 1 : 0;
+    }
+    hi = i - 1;
+    for (int r = k; r <= hi; ++r)
+        x[r] *= invD[r];
+    // Backward, x = L⁻ᵀ(D⁻¹y), row by row from hi up: row r is final when reached and is then
+    // pushed into rows r − w … r − 1. Below k the recurrence has no source: w consecutive
+    // decayed rows there end it.
+    top = 0.0;
+    int r = hi;
+    for (int quiet = 0; r >= 0; --r) {
+        if (k - r > reach) {
+            std::fill(x + std::max(0, r - w), x + hi + 1, 0.0);
+            return false;
+        }
+        const double v = x[r];
+        top = std::max(top, std::abs(v));
+        if (r < k) {
+            quiet = std::abs(v) <= kDecayed * top ? quiet + 1 : 0;
+            if (quiet == w)
+                break;
+        }
+        const double* lr = l + static_cast<std::size_t>(r) * w;
+        for (int j = std::max(0, r - w); j < r; ++j)
+            x[j] -= lr[j - r + w] * v;
+    }
+    lo = std::max(r, 0);
+    // The pushes below lo come from decayed rows only: dropped (m_work is kept zero).
+    std::fill(x + std::max(0, lo - w), x + lo, 0.0);
+    return true;
+}
+
 const ActiveSetSolver::Column& ActiveSetSolver::column(int dof) {
     if (static_cast<int>(m_columnSlot.size()) != m_size)
         m_columnSlot.assign(m_size, -1);
     const int slot = m_columnSlot[dof];
     if (slot >= 0)
         return m_columns[slot];
-    m_work.setZero(m_size);
-    m_work[dof] = 1.0;
-    m_solve(m_work);
-    ++m_solves;
-    const double cut = 1e-18 * m_work.cwiseAbs().maxCoeff();
+    int from = 0, to = m_size - 1;  // the rows of m_work that may be non-zero
+    if (m_local && localColumn(dof, from, to)) {
+        ++m_localColumns;
+    } else {
+        // The full solve: A's columns do not decay (or no A was given). Once a column has not
+        // decayed, none is tried locally again for this matrix.
+        m_local = false;
+        from = 0;
+        to = m_size - 1;
+        m_work[dof] = 1.0;
+        m_solve(m_work);
+        ++m_solves;
+    }
+    const double* x = m_work.data();
+    double top = 0.0;
+    for (int i = from; i <= to; ++i)
+        top = std::max(top, std::abs(x[i]));
+    const double cut = kCut * top;
     int lo = dof, hi = dof;
-    for (int i = 0; i < m_size; ++i)
-        if (std::abs(m_work[i]) > cut) {
+    for (int i = from; i <= to; ++i)
+        if (std::abs(x[i]) > cut) {
             lo = std::min(lo, i);
             break;
         }
-    for (int i = m_size - 1; i >= 0; --i)
-        if (std::abs(m_work[i]) > cut) {
+    for (int i = to; i >= from; --i)
+        if (std::abs(x[i]) > cut) {
             hi = std::max(hi, i);
             break;
         }
     Column c;
     c.start = lo;
-    c.values.assign(m_work.data() + lo, m_work.data() + hi + 1);
+    c.values.assign(x + lo, x + hi + 1);
+    std::fill(m_work.data() + from, m_work.data() + to + 1, 0.0);
     m_columnSlot[dof] = static_cast<int>(m_columns.size());
     m_columns.push_back(std::move(c));
     return m_columns.back();
+}
+
+Vector ActiveSetSolver::influenceColumn(int dof) {
+    const Column& c = column(dof);
+    Vector out = Vector::Zero(m_size);
+    std::copy(c.values.begin(), c.values.end(), out.data() + c.start);
+    return out;
 }
 
 void ActiveSetSolver::build(const SparseVector& b, bool summed, Influence& out) {

@@ -8,17 +8,30 @@
 // linear system over the active elements; the guess is corrected until it is consistent
 // (a semismooth Newton iteration; for these P-matrix problems it ends in a few rounds).
 // zᵢ = Σₖ bᵢₖ A⁻¹eₖ is built from influence columns A⁻¹eₖ of single DOFs, each computed once
-// by a full solve and kept as the window of indices where it is not negligible (for the
-// effective matrix of a time step they decay within a few elements; the cut is at 1e-18 of
-// the column's largest entry, far below round-off). So a contact that moves along the wire
-// costs a new solve only when it reaches new DOFs, and the corrections touch only windows.
+// and kept as the window of indices where it is not negligible (the cut is at 1e-18 of the
+// column's largest entry, far below round-off). So a contact that moves along the wire costs a
+// new column only when it reaches new DOFs, and the corrections touch only windows.
+//
+// How a column is computed (issue 16, item 1): given A itself (reset with a matrix), by
+// substitutions with a banded LDLᵀ of A that start at row k and stop where the column has
+// decayed: forward y = L⁻¹eₖ from row k down until w consecutive rows (w the half-bandwidth,
+// the recurrence's whole memory) are below 1e-21 of the largest |y|, then x = L⁻ᵀD⁻¹y upward
+// from there until w consecutive rows are below 1e-21 of the largest |x|. The rows left out
+// are then 1000× below the cut, so the window kept is the one a full solve gives and its
+// values differ from it at round-off only. When the column does not decay within an eighth of
+// the matrix each way (a static stiffness K: L⁻¹eₖ of a string does not decay at all), the
+// column is a full solve, and so is every later one for this matrix: the measured decay
+// decides, not the caller. The effective matrix of a time step (c0·M ≫ K) decays within a few
+// elements, so a new column costs about a hundred rows instead of n.
 #pragma once
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCore>
 #include <functional>
 #include <unordered_map>
 #include <vector>
 
+#include "linalg/banded_ldlt.hpp"
 #include "nonlinear/contact_law.hpp"
 
 namespace catenaria::dynamics {
@@ -52,7 +65,14 @@ class ActiveSetSolver {
     using Solve = std::function<void(Vector&)>;  // in place: v ← A⁻¹v
     ActiveSetSolver() = default;
     ActiveSetSolver(Solve solve, int size, double scale) { reset(std::move(solve), size, scale); }
+    ActiveSetSolver(Solve solve, const Eigen::SparseMatrix<double>& a, double scale) {
+        reset(std::move(solve), a, scale);
+    }
     void reset(Solve solve, int size, double scale);
+    // The same, with A given too: influence columns by truncated substitutions where they
+    // decay (above), `solve` where they do not. A is copied (factorized here, O(n·w²)); it must
+    // be the matrix `solve` inverts, symmetric positive definite.
+    void reset(Solve solve, const Eigen::SparseMatrix<double>& a, double scale);
 
     // Solves for the element forces x given u_lin; `active` carries the active set from the
     // previous call (resized as needed). On return u holds the corrected solution.
@@ -70,7 +90,11 @@ class ActiveSetSolver {
                std::vector<double>& x);
 
     int lastIterations() const { return m_iterations; }
+    // Influence columns computed by a full solve, and by truncated substitutions.
     long solvesDone() const { return m_solves; }
+    long localColumns() const { return m_localColumns; }
+    // A⁻¹eₖ as this solver computes it (locally where it can), zero outside its window.
+    Vector influenceColumn(int dof);
 
   private:
     // A⁻¹eₖ restricted to [start, start + values.size()).
@@ -93,6 +117,8 @@ class ActiveSetSolver {
         bool summed = false;
     };
     const Column& column(int dof);
+    // A⁻¹eₖ by truncated substitutions into m_work over [lo, hi]; false: it did not decay.
+    bool localColumn(int dof, int& lo, int& hi);
     void build(const SparseVector& b, bool summed, Influence& out);
     const Influence& influence(const NonlinearElement& e, int i);
     // zᵢ at one DOF (0 outside its windows), and zᵢ·b.
@@ -103,6 +129,10 @@ class ActiveSetSolver {
     void prepareLayout(const std::vector<NonlinearElement>& el);
 
     Solve m_solve;
+    // The banded LDLᵀ of A for local columns (empty: none, or A's columns do not decay).
+    bool m_local = false;
+    linalg::BandedLdlt m_band;
+    long m_localColumns = 0;
     int m_size = 0;
     double m_scale = 1.0;
     std::vector<int> m_columnSlot;  // by DOF: index into m_columns, −1 none

@@ -8,7 +8,11 @@
 #include <Eigen/SparseCholesky>
 #include <random>
 
+#include "dynamics/system.hpp"
+#include "linalg/sparse_factor.hpp"
+#include "model/reference_cases.hpp"
 #include "nonlinear/active_set.hpp"
+#include "statics/line_statics.hpp"
 
 using namespace catenaria;
 using dynamics::LawKind;
@@ -113,7 +117,9 @@ TEST_CASE("the local active set equals the plain iteration over every element", 
     REQUIRE(f.info() == Eigen::Success);
     const Eigen::MatrixXd ainv = Eigen::MatrixXd(a).inverse();
     const double scale = 1.0;
+    // Influence columns by full solves, and by local substitutions (given the matrix).
     dynamics::ActiveSetSolver solver([&f](Vector& v) { v = f.solve(v); }, size, scale);
+    dynamics::ActiveSetSolver local([&f](Vector& v) { v = f.solve(v); }, a, scale);
 
     std::vector<NonlinearElement> el;
     for (int j = 10, key = 0; j < nodes; j += 20, ++key) {
@@ -128,8 +134,8 @@ TEST_CASE("the local active set equals the plain iteration over every element", 
     el.emplace_back();  // the contact slot
     std::mt19937 gen(3);
     std::uniform_real_distribution<double> noise(-1.0, 1.0);
-    std::vector<char> act1, act2;
-    std::vector<double> x1, x2;
+    std::vector<char> act1, act2, act3;
+    std::vector<double> x1, x2, x3;
     int slackSeen = 0, contactSeen = 0;
     for (int step = 0; step < 120; ++step) {
         // The contact between nodes e and e + 1 (local coordinate ξ), weights as shape functions.
@@ -148,14 +154,19 @@ TEST_CASE("the local active set equals the plain iteration over every element", 
         // Now and then a dropper far from the contact pushed into compression by the prediction.
         if (step % 7 == 0)
             u[2 * 250] += 0.05;
-        Vector u1 = u, u2 = u;
+        Vector u1 = u, u2 = u, u3 = u;
         solver.solve(el, u1, act1, x1);
         referenceSolve(ainv, scale, el, u2, act2, x2);
+        local.solve(el, u3, act3, x3);
         INFO("step " << step);
         REQUIRE(x1.size() == x2.size());
-        for (std::size_t i = 0; i < x1.size(); ++i)
+        REQUIRE(x3.size() == x2.size());
+        for (std::size_t i = 0; i < x1.size(); ++i) {
             CHECK(x1[i] == Approx(x2[i]).margin(1e-12));
+            CHECK(x3[i] == Approx(x2[i]).margin(1e-12));
+        }
         CHECK((u1 - u2).cwiseAbs().maxCoeff() <= 1e-12);
+        CHECK((u3 - u2).cwiseAbs().maxCoeff() <= 1e-12);
         for (std::size_t i = 0; i < nd; ++i)
             slackSeen += x1[i] > 0.0;
         contactSeen += x1[nd] > 0.0;
@@ -163,4 +174,81 @@ TEST_CASE("the local active set equals the plain iteration over every element", 
     // The sequence exercised both kinds of element.
     CHECK(slackSeen > 5);
     CHECK(contactSeen > 5);
+    // This matrix's columns decay: every one was local.
+    CHECK(local.solvesDone() == 0);
+    CHECK(local.localColumns() == solver.solvesDone());
+}
+
+namespace {
+
+struct ColumnComparison {
+    double largestDifference = 0.0;  // max over the columns of max|local − full| / max|full|
+    int largestWindowChange = 0;     // rows by which a window's ends moved
+    long localColumns = 0, fullSolves = 0;
+    double meanWindow = 0.0;  // rows
+};
+
+// Every `every`-th DOF's influence column from a solver given the matrix (local where it decays)
+// against the same column from a solver given the full solve only.
+ColumnComparison compareColumns(const dynamics::SparseMatrix& a, int every) {
+    linalg::SparseFactor f(linalg::FactorBackend::PartitionedBanded);
+    REQUIRE(f.factorize(a));
+    auto solve = [&f](Vector& v) { f.solveInPlace(v); };
+    const int n = static_cast<int>(a.rows());
+    dynamics::ActiveSetSolver local(solve, a, 1.0), full(solve, n, 1.0);
+    ColumnComparison r;
+    long rows = 0, count = 0;
+    for (int k = 0; k < n; k += every) {
+        const Vector zl = local.influenceColumn(k), zf = full.influenceColumn(k);
+        const double top = zf.cwiseAbs().maxCoeff();
+        r.largestDifference = std::max(r.largestDifference, (zl - zf).cwiseAbs().maxCoeff() / top);
+        auto ends = [](const Vector& z) {
+            int lo = 0, hi = static_cast<int>(z.size()) - 1;
+            while (lo < hi && z[lo] == 0.0)
+                ++lo;
+            while (hi > lo && z[hi] == 0.0)
+                --hi;
+            return std::make_pair(lo, hi);
+        };
+        const auto el = ends(zl), ef = ends(zf);
+        r.largestWindowChange = std::max({r.largestWindowChange, std::abs(el.first - ef.first),
+                                          std::abs(el.second - ef.second)});
+        rows += ef.second - ef.first + 1;
+        ++count;
+    }
+    r.localColumns = local.localColumns();
+    r.fullSolves = local.solvesDone();
+    r.meanWindow = static_cast<double>(rows) / static_cast<double>(count);
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("influence columns by local substitutions equal full solves at round-off", "[core]") {
+    // The EN 50318 line at the code-to-code grid (0.25 m, 9 602 DOFs) and the effective matrix
+    // of a Newmark step of 0.5 ms: c0·M ≫ K, its columns decay within a few elements.
+    SimulationCase c = en50318Case(300.0);
+    c.solver.maxElementLength = 0.25;
+    const auto st = statics::solveLineStatics(c);
+    const dynamics::System sys(c, st, MassMatrix::Consistent);
+    const double dt = 5e-4, c0 = 4.0 / (dt * dt), c3 = 2.0 / dt;
+    dynamics::SparseMatrix keff = c0 * sys.mass() + c3 * sys.damping() + sys.stiffness();
+    keff.makeCompressed();
+    const ColumnComparison step = compareColumns(keff, 7);
+    INFO("effective matrix: largest relative difference "
+         << step.largestDifference << ", window ends moved by " << step.largestWindowChange
+         << " rows, mean window " << step.meanWindow << " rows");
+    CHECK(step.fullSolves == 0);
+    CHECK(step.localColumns == (sys.size() + 6) / 7);
+    CHECK(step.largestDifference < 1e-14);       // measured 5.4e-16
+    CHECK(step.largestWindowChange <= 1);        // measured 0
+    CHECK(step.meanWindow < 0.05 * sys.size());  // local indeed
+
+    // The static stiffness K: its columns reach across spans; the solver finds that on the
+    // first column and takes full solves, which are then exact.
+    const ColumnComparison stat = compareColumns(sys.stiffness(), 97);
+    INFO("stiffness: mean window " << stat.meanWindow << " rows, " << stat.largestDifference);
+    CHECK(stat.localColumns == 0);
+    CHECK(stat.fullSolves == (sys.size() + 96) / 97);
+    CHECK(stat.largestDifference == 0.0);
 }
