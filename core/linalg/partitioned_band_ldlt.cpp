@@ -4,160 +4,39 @@
 #include <cmath>
 
 #include "linalg/banded_ldlt.hpp"
-#include "linalg/simd.hpp"
+#include "linalg/lane_kernels.hpp"
 
 namespace catenaria::linalg {
 namespace {
 
-constexpr int P = PartitionedBandLdlt::kLanes;
-static_assert(P == 4, "the lane kernels hold one Vec4 per row");
-
-// The kLanes block solves at once, lane p on block p: forward L y = b (row by row, the term of
-// the row just computed last so the chain is one multiply-add per row), x = D⁻¹ y, backward
-// Lᵀ x = x (column by column). y, x: (len + W)·P with W leading zero rows; y holds b on entry.
-template <int W>
-[[gnu::always_inline]] inline void laneSolve(const double* l, const double* invD, double* y,
-                                             double* x, int len) {
-    // The value a row hands to the next one is carried in a register: through memory, each
-    // link of the chain would also wait for the store to reach the next load (the same
-    // operations either way, so the same results).
-    Vec4 prev = *reinterpret_cast<const Vec4*>(y + static_cast<std::size_t>(W - 1) * P);
-    for (int r = 0; r < len; ++r) {
-        const double* lr = l + static_cast<std::size_t>(r) * W * P;
-        const double* yr = y + static_cast<std::size_t>(r) * P;  // row r − W
-        Vec4 s = {0.0, 0.0, 0.0, 0.0};
-        for (int k = 0; k < W - 1; ++k)
-            s += *reinterpret_cast<const Vec4*>(lr + k * P) *
-                 *reinterpret_cast<const Vec4*>(yr + k * P);
-        Vec4& out = *reinterpret_cast<Vec4*>(y + static_cast<std::size_t>(r + W) * P);
-        const Vec4 o = (out - s) - *reinterpret_cast<const Vec4*>(lr + (W - 1) * P) * prev;
-        out = o;
-        *reinterpret_cast<Vec4*>(x + static_cast<std::size_t>(r + W) * P) =
-            o * *reinterpret_cast<const Vec4*>(invD + static_cast<std::size_t>(r) * P);
-        prev = o;
-    }
-    Vec4 carry = *reinterpret_cast<const Vec4*>(x + static_cast<std::size_t>(len - 1 + W) * P);
-    for (int r = len - 1; r >= 0; --r) {
-        const double* lr = l + static_cast<std::size_t>(r) * W * P;
-        double* xr = x + static_cast<std::size_t>(r) * P;  // row r − W
-        const Vec4 v = carry;
-        Vec4& last = *reinterpret_cast<Vec4*>(xr + (W - 1) * P);  // row r − 1: the next v
-        const Vec4 next = last - *reinterpret_cast<const Vec4*>(lr + (W - 1) * P) * v;
-        last = next;
-        for (int k = 0; k < W - 1; ++k)
-            *reinterpret_cast<Vec4*>(xr + k * P) -= *reinterpret_cast<const Vec4*>(lr + k * P) * v;
-        carry = next;
-    }
-}
-
-void laneSolveGeneric(const double* l, const double* invD, double* y, double* x, int len, int w) {
-    for (int r = 0; r < len; ++r)
-        for (int p = 0; p < P; ++p) {
-            double s = y[static_cast<std::size_t>(r + w) * P + p];
-            for (int k = 0; k < w; ++k)
-                s -= l[(static_cast<std::size_t>(r) * w + k) * P + p] *
-                     y[static_cast<std::size_t>(r + k) * P + p];
-            y[static_cast<std::size_t>(r + w) * P + p] = s;
-            x[static_cast<std::size_t>(r + w) * P + p] =
-                s * invD[static_cast<std::size_t>(r) * P + p];
-        }
-    for (int r = len - 1; r >= 0; --r)
-        for (int p = 0; p < P; ++p) {
-            const double v = x[static_cast<std::size_t>(r + w) * P + p];
-            for (int k = 0; k < w; ++k)
-                x[static_cast<std::size_t>(r + k) * P + p] -=
-                    l[(static_cast<std::size_t>(r) * w + k) * P + p] * v;
-        }
-}
-
-CATENARIA_SIMD_CLONES
-void laneSolveDispatch(int w, const double* l, const double* invD, double* y, double* x, int len) {
-    switch (w) {
-        case 1:
-            return laneSolve<1>(l, invD, y, x, len);
-        case 2:
-            return laneSolve<2>(l, invD, y, x, len);
-        case 3:
-            return laneSolve<3>(l, invD, y, x, len);
-        case 4:
-            return laneSolve<4>(l, invD, y, x, len);
-        case 5:
-            return laneSolve<5>(l, invD, y, x, len);
-        case 6:
-            return laneSolve<6>(l, invD, y, x, len);
-        case 7:
-            return laneSolve<7>(l, invD, y, x, len);
-        case 8:
-            return laneSolve<8>(l, invD, y, x, len);
-        default:
-            return laneSolveGeneric(l, invD, y, x, len, w);
-    }
-}
-
-typedef long long Mask4 __attribute__((vector_size(32)));
-
-// 4×4 transpose: rows a, b, c, d in, columns out (its own inverse).
-[[gnu::always_inline]] inline void transpose4(Vec4& a, Vec4& b, Vec4& c, Vec4& d) {
-    const Vec4 t0 = __builtin_shuffle(a, b, Mask4{0, 4, 2, 6});
-    const Vec4 t1 = __builtin_shuffle(a, b, Mask4{1, 5, 3, 7});
-    const Vec4 t2 = __builtin_shuffle(c, d, Mask4{0, 4, 2, 6});
-    const Vec4 t3 = __builtin_shuffle(c, d, Mask4{1, 5, 3, 7});
-    a = __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5});
-    b = __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5});
-    c = __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7});
-    d = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
-}
-
-// Global layout (block p at src[p], rows [0, count[p])) ↔ lane layout (row r of block p at
-// lanes[r·P + p]); rows past a block's count are left alone (gather: as they were).
-// Four rows of all four blocks per round, through a register transpose.
-CATENARIA_SIMD_CLONES
-void gatherLanes(const double* const* src, const int* count, double* lanes, int len) {
-    const int common = std::min(std::min(count[0], count[1]), std::min(count[2], count[3]));
-    int r = 0;
-    for (; r + 4 <= common; r += 4) {
-        Vec4 a = *reinterpret_cast<const Vec4*>(src[0] + r);
-        Vec4 b = *reinterpret_cast<const Vec4*>(src[1] + r);
-        Vec4 c = *reinterpret_cast<const Vec4*>(src[2] + r);
-        Vec4 d = *reinterpret_cast<const Vec4*>(src[3] + r);
-        transpose4(a, b, c, d);
-        Vec4* out = reinterpret_cast<Vec4*>(lanes + static_cast<std::size_t>(r) * P);
-        out[0] = a;
-        out[1] = b;
-        out[2] = c;
-        out[3] = d;
-    }
-    for (int p = 0; p < P; ++p)
-        for (int q = r; q < std::min(count[p], len); ++q)
-            lanes[static_cast<std::size_t>(q) * P + p] = src[p][q];
-}
-
-CATENARIA_SIMD_CLONES
-void scatterLanes(const double* lanes, const int* count, double* const* dst) {
-    const int common = std::min(std::min(count[0], count[1]), std::min(count[2], count[3]));
-    int r = 0;
-    for (; r + 4 <= common; r += 4) {
-        const Vec4* in = reinterpret_cast<const Vec4*>(lanes + static_cast<std::size_t>(r) * P);
-        Vec4 a = in[0], b = in[1], c = in[2], d = in[3];
-        transpose4(a, b, c, d);
-        *reinterpret_cast<Vec4*>(dst[0] + r) = a;
-        *reinterpret_cast<Vec4*>(dst[1] + r) = b;
-        *reinterpret_cast<Vec4*>(dst[2] + r) = c;
-        *reinterpret_cast<Vec4*>(dst[3] + r) = d;
-    }
-    for (int p = 0; p < P; ++p)
-        for (int q = r; q < count[p]; ++q)
-            dst[p][q] = lanes[static_cast<std::size_t>(q) * P + p];
+// Rows per block for n unknowns in P blocks and P − 1 separators of w rows.
+int blockLength(int n, int lanes, int w) {
+    return (n - (lanes - 1) * w + lanes - 1) / lanes;
 }
 
 }  // namespace
 
-bool PartitionedBandLdlt::factorize(const Eigen::SparseMatrix<double>& a) {
+// Eight lanes once each block is long against its spikes (measured at 4 802 and 9 602 unknowns,
+// w = 5: 8 lanes 10–20 % faster than 4 with AVX2 and AVX-512; from ~48 000 unknowns the factor
+// no longer fits the second-level cache and both are bound by its loads, equal within 3 %).
+int PartitionedBandLdlt::lanesFor(int n, int w) {
+    return blockLength(n, 8, w) >= 64 * w ? 8 : 4;
+}
+
+void PartitionedBandLdlt::forceSimdLevel(SimdLevel s) {
+    m_simd = std::min(s, cpuSimdLevel());
+}
+
+bool PartitionedBandLdlt::factorize(const Eigen::SparseMatrix<double>& a, int lanes) {
     using Sparse = Eigen::SparseMatrix<double>;
     m_n = static_cast<int>(a.rows());
     m_w = std::max(1, BandedLdlt::bandwidthOf(a));
     const int w = m_w;
-    m_len = (m_n - (P - 1) * w + P - 1) / P;
+    const int P = lanes == 0 ? lanesFor(m_n, w) : lanes;
+    if (std::find(std::begin(kLaneCounts), std::end(kLaneCounts), P) == std::end(kLaneCounts))
+        return false;
+    m_lanes = P;
+    m_len = blockLength(m_n, P, w);
     if (m_len < 16 * w)
         return false;
     m_start.assign(P, 0);
@@ -210,9 +89,21 @@ bool PartitionedBandLdlt::factorize(const Eigen::SparseMatrix<double>& a) {
     for (int r = m_count[P - 1]; r < m_len; ++r)
         bt[P - 1].emplace_back(r, r, 1.0);
 
-    m_l.assign(static_cast<std::size_t>(m_len) * w * P, 0.0);
+    // w zero rows after the last: the backward pass reads L(r + j, r) for j ≤ w.
+    m_l.assign(static_cast<std::size_t>(m_len + w) * w * P, 0.0);
     m_invD.assign(static_cast<std::size_t>(m_len) * P, 1.0);
-    m_spikes.clear();
+    // Spikes: z = A_pp⁻¹ A(block p, separator column) for every separator unknown coupled to
+    // this block (those of the separator above it reach its first w rows, those below its last
+    // w), and their share of the Schur complement; kept where |z| > 1e-18 max|z|.
+    struct Spike {
+        int sep, block;
+        bool above;
+        int lo, hi;
+        Eigen::VectorXd z;
+    };
+    std::vector<Spike> spikes;
+    m_top = 0;
+    m_bottom = 0;
     for (int p = 0; p < P; ++p) {
         Sparse block(m_len, m_len);
         block.setFromTriplets(bt[p].begin(), bt[p].end());
@@ -225,8 +116,6 @@ bool PartitionedBandLdlt::factorize(const Eigen::SparseMatrix<double>& a) {
                     f.lower()[static_cast<std::size_t>(r) * w + k];
             m_invD[static_cast<std::size_t>(r) * P + p] = f.inverseDiagonal()[r];
         }
-        // Spikes: z = A_pp⁻¹ A(block p, separator column c) for every separator unknown
-        // coupled to this block, and their share of the Schur complement.
         std::vector<int> seps;
         for (const auto& cp : m_coupling)
             if (cp.block == p && std::find(seps.begin(), seps.end(), cp.sep) == seps.end())
@@ -246,52 +135,98 @@ bool PartitionedBandLdlt::factorize(const Eigen::SparseMatrix<double>& a) {
                 ++lo;
             while (hi > lo && std::abs(z[hi]) <= cut)
                 --hi;
-            m_spikes.push_back({sc, p, lo, std::vector<double>(z.data() + lo, z.data() + hi + 1)});
+            const bool above = sc / w == p - 1;
+            if (above)
+                m_top = std::max(m_top, hi + 1);
+            else
+                m_bottom = std::max(m_bottom, m_len - lo);
+            spikes.push_back({sc, p, above, lo, hi, std::move(z)});
         }
     }
-    m_schur.compute(s);
-    if (m_schur.info() != Eigen::Success)
+    m_zTop.assign(static_cast<std::size_t>(m_top) * w * P, 0.0);
+    m_zBottom.assign(static_cast<std::size_t>(m_bottom) * w * P, 0.0);
+    for (const auto& sp : spikes) {
+        const int c = sp.sep % w;
+        for (int r = sp.lo; r <= sp.hi; ++r) {
+            if (sp.above)
+                m_zTop[(static_cast<std::size_t>(r) * w + c) * P + sp.block] = sp.z[r];
+            else
+                m_zBottom[(static_cast<std::size_t>(r - (m_len - m_bottom)) * w + c) * P +
+                          sp.block] = sp.z[r];
+        }
+    }
+    // S⁻¹ itself: a product by it is (P−1)²w² independent multiply-adds, where the two
+    // triangular solves of its Cholesky factor would be chains of (P−1)·w rows each.
+    const Eigen::LLT<Eigen::MatrixXd> schur(s);
+    if (schur.info() != Eigen::Success)
         return false;
-    m_y.assign(static_cast<std::size_t>(m_len + w) * P, 0.0);
-    m_x.assign(m_y.size(), 0.0);
+    m_schurInverse = schur.solve(Eigen::MatrixXd::Identity(ns, ns));
+    m_y.assign(static_cast<std::size_t>(m_len) * P, 0.0);
     m_rs.resize(ns);
+    m_xs.resize(ns);
     return true;
 }
 
 void PartitionedBandLdlt::solveInPlace(Eigen::VectorXd& b) const {
-    const int w = m_w;
-    double* y = m_y.data();
-    const double* src[P];
-    for (int p = 0; p < P; ++p)
-        src[p] = b.data() + m_start[p];
-    gatherLanes(src, m_count.data(), y + static_cast<std::size_t>(w) * P, m_len);
-    laneSolveDispatch(w, m_l.data(), m_invD.data(), y, m_x.data(), m_len);
-    const double* x = m_x.data();
-    for (int i = 0; i < static_cast<int>(m_sepRow.size()); ++i)
+    solve(b, nullptr, nullptr);
+}
+
+void PartitionedBandLdlt::solveInPlace(Eigen::VectorXd& b, const Eigen::VectorXd& d,
+                                       const Eigen::VectorXd& q) const {
+    solve(b, &d, &q);
+}
+
+void PartitionedBandLdlt::solve(Eigen::VectorXd& b, const Eigen::VectorXd* d,
+                                const Eigen::VectorXd* q) const {
+    const int P = m_lanes;
+    double* block[kMaxLanes];
+    const double* dBlock[kMaxLanes];
+    const double* qBlock[kMaxLanes];
+    for (int p = 0; p < P; ++p) {
+        block[p] = b.data() + m_start[p];
+        if (d) {
+            dBlock[p] = d->data() + m_start[p];
+            qBlock[p] = q->data() + m_start[p];
+        }
+    }
+    const int ns = static_cast<int>(m_sepRow.size());
+    LaneSolveArgs args;
+    args.lanes = P;
+    args.w = m_w;
+    args.len = m_len;
+    args.l = m_l.data();
+    args.invD = m_invD.data();
+    args.y = m_y.data();
+    args.block = block;
+    args.count = m_count.data();
+    args.d = d ? dBlock : nullptr;
+    args.q = d ? qBlock : nullptr;
+    args.ns = ns;
+    args.schurInverse = m_schurInverse.data();
+    args.rs = m_rs.data();
+    args.xs = m_xs.data();
+    args.top = m_top;
+    args.bottom = m_bottom;
+    args.zTop = m_zTop.data();
+    args.zBottom = m_zBottom.data();
+    blockSolves(args, m_simd);
+    // r_S = b_S − A_SB y (the separator rows of b are not block rows: still the right-hand side).
+    const double* y = m_y.data();
+    for (int i = 0; i < ns; ++i)
         m_rs[i] = b[m_sepRow[i]];
     for (const auto& c : m_coupling)
-        m_rs[c.sep] -= c.value * x[static_cast<std::size_t>(c.row + w) * P + c.block];
-    m_schur.solveInPlace(m_rs);
-    double* dst[P];
-    for (int p = 0; p < P; ++p)
-        dst[p] = b.data() + m_start[p];
-    scatterLanes(x + static_cast<std::size_t>(w) * P, m_count.data(), dst);
-    for (const auto& sp : m_spikes) {
-        double* bp = b.data() + m_start[sp.block] + sp.start;
-        const double xs = m_rs[sp.sep];
-        const int n = static_cast<int>(sp.values.size());
-        for (int i = 0; i < n; ++i)
-            bp[i] -= sp.values[i] * xs;
+        m_rs[c.sep] -= c.value * y[static_cast<std::size_t>(c.row) * P + c.block];
+    finishSolve(args, m_simd);
+    for (int i = 0; i < ns; ++i) {
+        const int row = m_sepRow[i];
+        b[row] = d ? m_xs[i] + (*d)[row] * (*q)[row] : m_xs[i];
     }
-    for (int i = 0; i < static_cast<int>(m_sepRow.size()); ++i)
-        b[m_sepRow[i]] = m_rs[i];
 }
 
 long PartitionedBandLdlt::storedEntries() const {
     long n = static_cast<long>(m_l.size() + m_invD.size());
-    for (const auto& sp : m_spikes)
-        n += static_cast<long>(sp.values.size());
-    return n + static_cast<long>(m_sepRow.size() * m_sepRow.size());
+    n += static_cast<long>(m_zTop.size() + m_zBottom.size());
+    return n + static_cast<long>(m_schurInverse.size());
 }
 
 }  // namespace catenaria::linalg

@@ -8,6 +8,9 @@
 // may differ between machines with and without AVX2 at round-off (1e-16 relative per operation).
 // Code that must match another path bit for bit (nonlinear/active_set.cpp) is not cloned.
 //
+// The lane kernels of the split solve (linalg/lane_kernels.*) are instead compiled for each
+// SimdLevel and dispatched by hand, so that a test can run every variant the CPU has.
+//
 // Vec4 is four doubles as one value (GCC/Clang vector extension; two SSE2 registers on the
 // baseline); aligned(8) so that it may be loaded from any double array (it aliases double).
 // Use it only inside function bodies: never as a parameter or return type (ABI differs by ISA).
@@ -20,6 +23,34 @@ namespace catenaria::linalg {
 #else
 #define CATENARIA_SIMD_CLONES
 #endif
+
+// x86-64 feature levels: Baseline (SSE2), Avx2 (x86-64-v3: AVX2, FMA), Avx512 (x86-64-v4:
+// AVX-512 F/BW/DQ/VL). Other architectures only have Baseline.
+enum class SimdLevel { Baseline, Avx2, Avx512 };
+
+// The highest level this CPU (and its operating system) supports.
+inline SimdLevel cpuSimdLevel() {
+#if defined(__GNUC__) && defined(__x86_64__)
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("x86-64-v4"))
+        return SimdLevel::Avx512;
+    if (__builtin_cpu_supports("x86-64-v3"))
+        return SimdLevel::Avx2;
+#endif
+    return SimdLevel::Baseline;
+}
+
+inline const char* simdLevelName(SimdLevel s) {
+    switch (s) {
+        case SimdLevel::Avx512:
+            return "x86-64-v4 (AVX-512)";
+        case SimdLevel::Avx2:
+            return "x86-64-v3 (AVX2)";
+        case SimdLevel::Baseline:
+            break;
+    }
+    return "baseline";
+}
 
 typedef double Vec4 __attribute__((vector_size(32), aligned(8)));
 

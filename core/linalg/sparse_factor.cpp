@@ -19,7 +19,7 @@ const char* backendName(FactorBackend b) {
         case FactorBackend::Banded:
             return "banded LDLT";
         case FactorBackend::PartitionedBanded:
-            return "banded LDLT in 4 blocks";
+            return "banded LDLT in independent blocks";
     }
     return "?";
 }
@@ -98,6 +98,15 @@ void SparseFactor::solveInPlace(Vector& b) const {
             m_impl->partitioned.solveInPlace(b);
             break;
     }
+}
+
+void SparseFactor::solveInPlace(Vector& b, const Vector& d, const Vector& q) const {
+    if (m_backend == FactorBackend::PartitionedBanded) {
+        m_impl->partitioned.solveInPlace(b, d, q);
+        return;
+    }
+    solveInPlace(b);
+    b.array() += d.array() * q.array();
 }
 
 Vector SparseFactor::solve(const Vector& b) const {

@@ -30,6 +30,9 @@ class SparseFactor {
     bool factorize(const SparseMatrix& a);
     // Solves A x = b in place.
     void solveInPlace(Vector& b) const;
+    // b ← A⁻¹ b + d∘q (d, q of b's size; Newmark's u_lin = K_eff⁻¹ r + (β/b)∘q). The split
+    // banded backend adds the product while it writes the blocks back (no pass of its own).
+    void solveInPlace(Vector& b, const Vector& d, const Vector& q) const;
     Vector solve(const Vector& b) const;
     // Non-zeros of the factor L (including the diagonal).
     long nnzL() const;

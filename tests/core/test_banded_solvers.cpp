@@ -1,6 +1,7 @@
 // The banded solvers of a time step against Eigen's sparse LDLᵀ on SPD band matrices: the
-// plain banded LDLᵀ, and the one split into four blocks with a Schur complement on the
-// separators (partitioned_band_ldlt.hpp), including the case where the spikes do not decay.
+// plain banded LDLᵀ, and the one split into 4 or 8 blocks with a Schur complement on the
+// separators (partitioned_band_ldlt.hpp), including the case where the spikes do not decay,
+// with the lane kernels of every instruction set this CPU has.
 #include <catch2/catch.hpp>
 
 #include <Eigen/SparseCholesky>
@@ -9,6 +10,7 @@
 #include "dynamics/step_kernels.hpp"
 #include "linalg/band_matrix.hpp"
 #include "linalg/banded_ldlt.hpp"
+#include "linalg/lane_kernels.hpp"
 #include "linalg/partitioned_band_ldlt.hpp"
 #include "linalg/sparse_factor.hpp"
 
@@ -80,9 +82,91 @@ TEST_CASE("the partitioned banded solve equals the sparse LDLT one", "[core][lin
             }
 }
 
+TEST_CASE("the split banded solve equals the plain banded one for every lane count and "
+          "instruction set",
+          "[core][linalg]") {
+    // The levels up to this CPU's are run (a machine without AVX-512 skips that variant: the
+    // message below says which ran).
+    const auto top = linalg::cpuSimdLevel();
+    WARN("lane kernels run for: baseline"
+         << (top >= linalg::SimdLevel::Avx2 ? ", x86-64-v3 (AVX2)" : "")
+         << (top >= linalg::SimdLevel::Avx512 ? ", x86-64-v4 (AVX-512)" : ""));
+    std::mt19937 gen(17);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int w = 1; w <= 9; ++w)  // 1 … 8 unrolled, 9 the generic kernels
+        for (int lanes : linalg::kLaneCounts)
+            // Blocks of 16·w rows, the last one longer or shorter than the others (n not a
+            // multiple of the lanes), and a strongly dominant / slowly decaying matrix.
+            for (int extra : {0, 1, lanes + 3, 5 * w + 2})
+                for (double shift : {1e-3, 10.0}) {
+                    const int n = lanes * 16 * w + (lanes - 1) * w + extra;
+                    const auto a = bandSpd(n, w, shift, 100u * w + extra, extra % 2 == 1);
+                    linalg::BandedLdlt ref;
+                    REQUIRE(ref.factorize(a));
+                    linalg::PartitionedBandLdlt f;
+                    REQUIRE(f.factorize(a, lanes));
+                    REQUIRE(f.lanes() == lanes);
+                    Eigen::VectorXd b(n), d(n), q(n);
+                    for (int i = 0; i < n; ++i) {
+                        b[i] = u(gen);
+                        d[i] = u(gen);
+                        q[i] = u(gen);
+                    }
+                    Eigen::VectorXd x0 = b;
+                    ref.solveInPlace(x0);
+                    const Eigen::VectorXd xdq0 = x0 + d.cwiseProduct(q);
+                    for (int level = 0; level <= static_cast<int>(top); ++level) {
+                        f.forceSimdLevel(static_cast<linalg::SimdLevel>(level));
+                        INFO("w " << w << ", lanes " << lanes << ", n " << n << ", shift "
+                                  << shift << ", " << linalg::simdLevelName(f.simdLevel()));
+                        REQUIRE(static_cast<int>(f.simdLevel()) == level);
+                        Eigen::VectorXd x = b;
+                        f.solveInPlace(x);
+                        CHECK(relativeError(x, x0) < 1e-12);
+                        Eigen::VectorXd xdq = b;
+                        f.solveInPlace(xdq, d, q);
+                        CHECK(relativeError(xdq, xdq0) < 1e-12);
+                        // Unit vectors on the first separator row, on the last row of the
+                        // block above it, and on the first and last rows.
+                        const int len = (n - (lanes - 1) * w + lanes - 1) / lanes;
+                        for (int i : {len, len - 1, 0, n - 1}) {
+                            Eigen::VectorXd e = Eigen::VectorXd::Zero(n), e0;
+                            e[i] = 1.0;
+                            e0 = e;
+                            ref.solveInPlace(e0);
+                            f.solveInPlace(e);
+                            CHECK(relativeError(e, e0) < 1e-12);
+                        }
+                    }
+                }
+}
+
+TEST_CASE("the sparse factor adds d∘q to the solution for every backend", "[core][linalg]") {
+    const int n = 1500;
+    const auto a = bandSpd(n, 5, 1.0, 23u, false);
+    Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+    const Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(n, 0.5, -0.25);
+    const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(n, 3.0, 1.0);
+    linalg::BandedLdlt ref;
+    REQUIRE(ref.factorize(a));
+    Eigen::VectorXd x0 = b;
+    ref.solveInPlace(x0);
+    x0 += d.cwiseProduct(q);
+    for (auto backend : {linalg::FactorBackend::PartitionedBanded, linalg::FactorBackend::Banded,
+                         linalg::FactorBackend::EigenNatural, linalg::FactorBackend::Cholmod}) {
+        linalg::SparseFactor f(backend);
+        REQUIRE(f.factorize(a));
+        Eigen::VectorXd x = b;
+        f.solveInPlace(x, d, q);
+        INFO(linalg::backendName(backend));
+        CHECK(relativeError(x, x0) < 1e-12);
+    }
+}
+
 TEST_CASE("the partitioned banded solve declines small and indefinite matrices", "[core][linalg]") {
     linalg::PartitionedBandLdlt f;
     CHECK_FALSE(f.factorize(bandSpd(100, 7, 1.0, 3u, false)));  // blocks too short to split
+    CHECK_FALSE(f.factorize(bandSpd(2000, 7, 1.0, 3u, false), 5));  // no kernels for 5 lanes
     auto a = bandSpd(2000, 7, 1.0, 3u, false);
     a.coeffRef(1500, 1500) = -1.0;
     CHECK_FALSE(f.factorize(a));
