@@ -21,8 +21,8 @@ typedef double Vec8 __attribute__((vector_size(64), aligned(8)));
 // each link of the chain would also wait for the store to reach the next load.
 template <class V, int P, int W>
 [[gnu::always_inline]] inline void substitute(const double* __restrict l,
-                                              const double* __restrict invD,
-                                              double* __restrict y, int len) {
+                                              const double* __restrict invD, double* __restrict y,
+                                              int len) {
     constexpr int S = sizeof(V) / sizeof(double);
     constexpr int NV = P / S;
     static_assert(NV * S == P);
@@ -69,8 +69,8 @@ template <class V, int P, int W>
         for (int j = W; j >= 1; --j)
 #pragma GCC unroll 8
             for (int v = 0; v < NV; ++v)
-                t[v] -= CATENARIA_CAT(V, l + (static_cast<std::size_t>(r + j) * W + (W - j)) * P +
-                                             v * S) *
+                t[v] -= CATENARIA_CAT(
+                            V, l + (static_cast<std::size_t>(r + j) * W + (W - j)) * P + v * S) *
                         win[j - 1][v];
 #pragma GCC unroll 8
         for (int v = 0; v < NV; ++v) {
@@ -85,8 +85,8 @@ template <class V, int P, int W>
 
 // The same for any w, one lane at a time (the terms in the same order).
 template <int P>
-[[gnu::always_inline]] inline void substituteGeneric(const double* l, const double* invD,
-                                                     double* y, int len, int w) {
+[[gnu::always_inline]] inline void substituteGeneric(const double* l, const double* invD, double* y,
+                                                     int len, int w) {
     for (int r = 0; r < len; ++r)
         for (int p = 0; p < P; ++p) {
             double t = y[static_cast<std::size_t>(r) * P + p];
@@ -97,8 +97,8 @@ template <int P>
         }
     for (int r = len - 1; r >= 0; --r)
         for (int p = 0; p < P; ++p) {
-            double t = y[static_cast<std::size_t>(r) * P + p] *
-                       invD[static_cast<std::size_t>(r) * P + p];
+            double t =
+                y[static_cast<std::size_t>(r) * P + p] * invD[static_cast<std::size_t>(r) * P + p];
             for (int j = std::min(w, len - 1 - r); j >= 1; --j)
                 t -= l[(static_cast<std::size_t>(r + j) * w + (w - j)) * P + p] *
                      y[static_cast<std::size_t>(r + j) * P + p];
@@ -163,8 +163,8 @@ template <int P, bool AddProduct>
             transpose4(v);
             for (int i = 0; i < 4; ++i) {
                 if constexpr (AddProduct)
-                    v[i] += CATENARIA_CAT(Vec4, a.d[p0 + i] + r) *
-                            CATENARIA_CAT(Vec4, a.q[p0 + i] + r);
+                    v[i] +=
+                        CATENARIA_CAT(Vec4, a.d[p0 + i] + r) * CATENARIA_CAT(Vec4, a.q[p0 + i] + r);
                 CATENARIA_AT(Vec4, a.block[p0 + i] + r) = v[i];
             }
         }
@@ -180,8 +180,8 @@ template <int P, bool AddProduct>
 // y_r −= Σ_c Z(r, c) ⊙ X_c over `rows` rows from y0, X_c the lane vector of column c.
 template <class V, int P, int W>
 [[gnu::always_inline]] inline void correctRows(const double* __restrict z,
-                                               const double* __restrict x,
-                                               double* __restrict y0, int rows) {
+                                               const double* __restrict x, double* __restrict y0,
+                                               int rows) {
     constexpr int S = sizeof(V) / sizeof(double);
     constexpr int NV = P / S;
     V xv[W][NV];
@@ -309,9 +309,13 @@ template <class V, int P>
 using LaneFn = void (*)(const LaneSolveArgs&);
 
 // V by level and lane count: the widest hardware vector that fits a row.
-#define CATENARIA_LANE_VARIANT(NAME, ATTR, V, P)                                      \
-    ATTR void blockSolves##NAME(const LaneSolveArgs& a) { blockSolvesFor<V, P>(a); } \
-    ATTR void finishSolve##NAME(const LaneSolveArgs& a) { finishSolveFor<V, P>(a); }
+#define CATENARIA_LANE_VARIANT(NAME, ATTR, V, P)          \
+    ATTR void blockSolves##NAME(const LaneSolveArgs& a) { \
+        blockSolvesFor<V, P>(a);                          \
+    }                                                     \
+    ATTR void finishSolve##NAME(const LaneSolveArgs& a) { \
+        finishSolveFor<V, P>(a);                          \
+    }
 
 CATENARIA_LANE_VARIANT(4Baseline, , Vec2, 4)
 CATENARIA_LANE_VARIANT(8Baseline, , Vec2, 8)
@@ -322,11 +326,15 @@ CATENARIA_LANE_VARIANT(4Avx2, CATENARIA_V3, Vec4, 4)
 CATENARIA_LANE_VARIANT(8Avx2, CATENARIA_V3, Vec4, 8)
 CATENARIA_LANE_VARIANT(4Avx512, CATENARIA_V4, Vec4, 4)
 CATENARIA_LANE_VARIANT(8Avx512, CATENARIA_V4, Vec8, 8)
-#define CATENARIA_LEVEL_ROW(F) \
-    {F##4Baseline, F##8Baseline}, {F##4Avx2, F##8Avx2}, {F##4Avx512, F##8Avx512}
+#define CATENARIA_LEVEL_ROW(F)                            \
+    {F##4Baseline, F##8Baseline}, {F##4Avx2, F##8Avx2}, { \
+        F##4Avx512, F##8Avx512                            \
+    }
 #else
-#define CATENARIA_LEVEL_ROW(F) \
-    {F##4Baseline, F##8Baseline}, {F##4Baseline, F##8Baseline}, {F##4Baseline, F##8Baseline}
+#define CATENARIA_LEVEL_ROW(F)                                    \
+    {F##4Baseline, F##8Baseline}, {F##4Baseline, F##8Baseline}, { \
+        F##4Baseline, F##8Baseline                                \
+    }
 #endif
 
 int laneIndex(int lanes) {

@@ -1,9 +1,9 @@
 // The block solves of the split banded solve (partitioned_band_ldlt.hpp), all lanes at once.
 //
 // Lane p holds block p; entry e of every block is stored side by side (e·lanes + p), so one row
-// of all blocks is one SIMD value (or two or four registers of a narrower instruction set) and the chain of a
-// substitution is len rows long instead of lanes·len. The solve is two calls around the small
-// separator system: blockSolves() gathers the right-hand side of every block from the global
+// of all blocks is one SIMD value (or two or four registers of a narrower instruction set) and the
+// chain of a substitution is len rows long instead of lanes·len. The solve is two calls around the
+// small separator system: blockSolves() gathers the right-hand side of every block from the global
 // vector and solves L D Lᵀ y = b per lane; the caller forms r_S = b_S − A_SB y; finishSolve()
 // takes x_S = S⁻¹ r_S, corrects the blocks by their spikes (x_B = y − Z x_S) and writes them
 // back to the global vector, + d∘q when asked.

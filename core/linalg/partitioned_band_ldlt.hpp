@@ -50,8 +50,7 @@ class PartitionedBandLdlt {
     void solveInPlace(Eigen::VectorXd& b) const;
     // b ← A⁻¹ b + d∘q (d, q of b's size), the product added as the blocks are written back:
     // Newmark's u_lin = K_eff⁻¹ r + (β/b)∘q without a pass of its own.
-    void solveInPlace(Eigen::VectorXd& b, const Eigen::VectorXd& d,
-                      const Eigen::VectorXd& q) const;
+    void solveInPlace(Eigen::VectorXd& b, const Eigen::VectorXd& d, const Eigen::VectorXd& q) const;
     int bandwidth() const { return m_w; }
     int lanes() const { return m_lanes; }
     long storedEntries() const;
@@ -74,8 +73,8 @@ class PartitionedBandLdlt {
     SimdLevel m_simd = cpuSimdLevel();
     std::vector<int> m_start, m_count;  // per block: first global row, rows (≤ m_len)
     std::vector<int> m_sepRow;          // global row of separator unknown s
-    AlignedVector m_l;                  // ((r·w + k)·P + p): L_p(r, r − w + k); w zero rows after
-    AlignedVector m_invD;               // (r·P + p)
+    AlignedVector m_l;     // ((r·w + k)·P + p): L_p(r, r − w + k); w zero rows after
+    AlignedVector m_invD;  // (r·P + p)
     std::vector<Coupling> m_coupling;
     // The spikes in lane layout (lane_kernels.hpp): column c of the separator above block p in
     // its first m_top rows, of the one below in its last m_bottom rows.

@@ -82,9 +82,10 @@ TEST_CASE("the partitioned banded solve equals the sparse LDLT one", "[core][lin
             }
 }
 
-TEST_CASE("the split banded solve equals the plain banded one for every lane count and "
-          "instruction set",
-          "[core][linalg]") {
+TEST_CASE(
+    "the split banded solve equals the plain banded one for every lane count and "
+    "instruction set",
+    "[core][linalg]") {
     // The levels up to this CPU's are run (a machine without AVX-512 skips that variant: the
     // message below says which ran).
     const auto top = linalg::cpuSimdLevel();
@@ -117,8 +118,8 @@ TEST_CASE("the split banded solve equals the plain banded one for every lane cou
                     const Eigen::VectorXd xdq0 = x0 + d.cwiseProduct(q);
                     for (int level = 0; level <= static_cast<int>(top); ++level) {
                         f.forceSimdLevel(static_cast<linalg::SimdLevel>(level));
-                        INFO("w " << w << ", lanes " << lanes << ", n " << n << ", shift "
-                                  << shift << ", " << linalg::simdLevelName(f.simdLevel()));
+                        INFO("w " << w << ", lanes " << lanes << ", n " << n << ", shift " << shift
+                                  << ", " << linalg::simdLevelName(f.simdLevel()));
                         REQUIRE(static_cast<int>(f.simdLevel()) == level);
                         Eigen::VectorXd x = b;
                         f.solveInPlace(x);
@@ -165,7 +166,7 @@ TEST_CASE("the sparse factor adds d∘q to the solution for every backend", "[co
 
 TEST_CASE("the partitioned banded solve declines small and indefinite matrices", "[core][linalg]") {
     linalg::PartitionedBandLdlt f;
-    CHECK_FALSE(f.factorize(bandSpd(100, 7, 1.0, 3u, false)));  // blocks too short to split
+    CHECK_FALSE(f.factorize(bandSpd(100, 7, 1.0, 3u, false)));      // blocks too short to split
     CHECK_FALSE(f.factorize(bandSpd(2000, 7, 1.0, 3u, false), 5));  // no kernels for 5 lanes
     auto a = bandSpd(2000, 7, 1.0, 3u, false);
     a.coeffRef(1500, 1500) = -1.0;
