@@ -1,6 +1,8 @@
 #include "dynamics/step_kernels.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cstdlib>
 
 #include "linalg/simd.hpp"
@@ -44,12 +46,56 @@ template <int G>
         at(y + i - base + 4 * g) = acc[g];
 }
 
+// The same for 32 rows whose diagonals repeat with period four (SymmetricDiagonals): the values
+// of rows i … i + 3 serve all eight groups, so the diagonals are read once instead of eight
+// times. Each row's terms are the same values in the same order as diagonalsRows<8>.
+template <int ND>
+[[gnu::always_inline]] inline void periodicRows(const double* diag, int stride, const int* offset,
+                                                const double* f, const double* x, double* y, int i,
+                                                int base) {
+    Vec4 up[ND], down[ND];
+    int d[ND];
+#pragma GCC unroll 8
+    for (int k = 0; k < ND; ++k) {
+        const double* dk = diag + static_cast<std::size_t>(k) * stride;
+        d[k] = offset[k];
+        up[k] = at(dk + i);
+        down[k] = at(dk + i - d[k]);
+    }
+#pragma GCC unroll 8
+    for (int g = 0; g < 8; ++g) {
+        const int r = i + 4 * g;
+        Vec4 acc = at(f + r - base) + up[0] * at(x + r);
+#pragma GCC unroll 8
+        for (int k = 1; k < ND; ++k)
+            acc += up[k] * at(x + r + d[k]) + down[k] * at(x + r - d[k]);
+        at(y + r - base) = acc;
+    }
+}
+
 CATENARIA_SIMD_CLONES
 void diagonalsInterior(const double* diag, int stride, const int* offset, int nd, const double* f,
-                       const double* x, double* y, int lo, int hi, int base) {
+                       const double* x, double* y, int lo, int hi, int base, const int* changed) {
     int i = lo;
-    for (; i + 32 <= hi; i += 32)
+    for (; i + 32 <= hi; i += 32) {
+        // Rows i + 4 … i + 31 repeat the four above them: the block's diagonals are periodic.
+        if (changed && changed[i + 32] == changed[i + 4]) {
+            switch (nd) {
+                case 4:
+                    periodicRows<4>(diag, stride, offset, f, x, y, i, base);
+                    continue;
+                case 5:
+                    periodicRows<5>(diag, stride, offset, f, x, y, i, base);
+                    continue;
+                case 6:
+                    periodicRows<6>(diag, stride, offset, f, x, y, i, base);
+                    continue;
+                default:
+                    break;
+            }
+        }
         diagonalsRows<8>(diag, stride, offset, nd, f, x, y, i, base);
+    }
     for (; i + 4 <= hi; i += 4)
         diagonalsRows<1>(diag, stride, offset, nd, f, x, y, i, base);
     for (; i < hi; ++i) {
@@ -127,16 +173,23 @@ void leapfrogUpdate(const double* __restrict r, const double* __restrict invM,
 
 SymmetricDiagonals::SymmetricDiagonals(const Eigen::SparseMatrix<double>& a)
     : m_n(static_cast<int>(a.rows())) {
-    std::vector<char> used(m_n, 0);
+    // Non-zeros per diagonal d ≥ 0, from the lower triangle (always stored).
+    std::vector<int> count(m_n, 0);
     for (int c = 0; c < a.outerSize(); ++c)
         for (Eigen::SparseMatrix<double>::InnerIterator it(a, c); it; ++it)
-            if (it.value() != 0.0)
-                used[std::abs(static_cast<int>(it.row()) - c)] = 1;
+            if (it.value() != 0.0 && it.row() >= c)
+                ++count[static_cast<int>(it.row()) - c];
+    // A diagonal with only a few entries (the mass has one at offset 2 where two wires' nodes
+    // meet) would cost a full pass for them: those are kept as entries.
+    const int few = std::max(8, m_n / 64);
     m_offset = {0};
+    std::vector<char> sparse(m_n, 0);
     for (int d = 1; d < m_n; ++d)
-        if (used[d]) {
+        if (count[d] > few) {
             m_offset.push_back(d);
             m_w = d;
+        } else if (count[d] > 0) {
+            sparse[d] = 1;
         }
     const std::size_t stride = static_cast<std::size_t>(m_n) + 2 * m_w;
     m_diag.assign(stride * m_offset.size(), 0.0);
@@ -147,9 +200,30 @@ SymmetricDiagonals::SymmetricDiagonals(const Eigen::SparseMatrix<double>& a)
     for (int c = 0; c < a.outerSize(); ++c)
         for (Eigen::SparseMatrix<double>::InnerIterator it(a, c); it; ++it) {
             const int d = static_cast<int>(it.row()) - c;
-            if (d >= 0 && it.value() != 0.0)  // stored zeros may lie off every used diagonal
+            if (d < 0 || it.value() == 0.0)  // stored zeros may lie off every used diagonal
+                continue;
+            if (sparse[d]) {
+                m_entries.push_back({c + d, c, it.value()});
+                m_entries.push_back({c, c + d, it.value()});
+            } else {
                 m_diag[static_cast<std::size_t>(slot[d]) * stride + m_w + c] = it.value();
+            }
         }
+    std::stable_sort(m_entries.begin(), m_entries.end(),
+                     [](const Entry& x, const Entry& y) { return x.row < y.row; });
+    // Which rows repeat the row four above them, bit for bit (−0 and +0 differ here).
+    auto bits = [&](std::size_t k, int r) {
+        return std::bit_cast<std::uint64_t>(m_diag[k * stride + m_w + r]);
+    };
+    m_changed.assign(m_n + 1, 0);
+    for (int r = 0; r < m_n; ++r) {
+        bool same = r >= 4 + m_w;
+        for (std::size_t k = 0; same && k < m_offset.size(); ++k) {
+            const int d = m_offset[k];
+            same = bits(k, r) == bits(k, r - 4) && bits(k, r - d) == bits(k, r - d - 4);
+        }
+        m_changed[r + 1] = m_changed[r] + (same ? 0 : 1);
+    }
 }
 
 void SymmetricDiagonals::multiplyAdd(const Eigen::VectorXd& f, const Eigen::VectorXd& x,
@@ -181,9 +255,14 @@ void SymmetricDiagonals::multiplyAddRows(const double* f, const double* x, doubl
     for (int i = lo; i < std::min(hi, inLo); ++i)
         edge(i);
     if (inLo < inHi)
-        diagonalsInterior(diag, stride, m_offset.data(), nd, f, x, y, inLo, inHi, lo);
+        diagonalsInterior(diag, stride, m_offset.data(), nd, f, x, y, inLo, inHi, lo,
+                          m_changed.data());
     for (int i = std::max(lo, inHi); i < hi; ++i)
         edge(i);
+    auto e = std::lower_bound(m_entries.begin(), m_entries.end(), lo,
+                              [](const Entry& x, int row) { return x.row < row; });
+    for (; e != m_entries.end() && e->row < hi; ++e)
+        y[e->row - lo] += e->value * x[e->col];
 }
 
 SparseEntries::SparseEntries(const Eigen::SparseMatrix<double>& a) {

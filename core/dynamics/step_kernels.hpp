@@ -11,6 +11,14 @@ namespace catenaria::dynamics {
 // A symmetric band matrix kept as its diagonals d ≥ 0 that hold a non-zero (a catenary's
 // consistent mass couples a DOF only to the same wire's DOFs, so about half of the band's
 // diagonals are empty), each padded with zeros to the full length.
+//
+// The product streams the diagonals from memory, which costs more than the arithmetic once
+// they no longer fit the second-level cache (0.25 m elements: 5 diagonals of 9 602 rows,
+// 384 KB). But a catenary numbered node by node has four DOFs per node, and elements of equal
+// length and wire give equal rows: about 96 % of the rows equal (bit for bit) the row four
+// above them. Where a whole block of 32 rows does, its diagonals are loaded once, as the block's
+// first four rows, and held in registers for the other seven groups of four rows (the same
+// values, the same operations in the same order: the same result bit for bit).
 class SymmetricDiagonals {
   public:
     SymmetricDiagonals() = default;
@@ -22,6 +30,9 @@ class SymmetricDiagonals {
     void multiplyAddRows(const double* f, const double* x, double* y, int lo, int hi) const;
     int size() const { return m_n; }
     int diagonals() const { return static_cast<int>(m_offset.size()); }
+    // Rows equal (bit for bit) to the row four above them, and entries kept off the diagonals.
+    int repeatingRows() const { return m_n - m_changed[m_n]; }
+    int separateEntries() const { return static_cast<int>(m_entries.size()); }
     int bandwidth() const { return m_w; }
 
   private:
@@ -29,6 +40,15 @@ class SymmetricDiagonals {
     std::vector<int> m_offset;  // d₀ = 0 first
     // Diagonal k at [k·(n + 2w) + w + i] = A(i, i + d_k), zero for i < 0 or i + d_k ≥ n.
     std::vector<double> m_diag;
+    // m_changed[i]: rows r < i whose stencil (every diagonal at r and at r − d) differs from
+    // row r − 4's; rows [a, b) repeat the four above them iff m_changed[b] == m_changed[a].
+    std::vector<int> m_changed;
+    // The entries of diagonals with only a few non-zeros, both triangles, by row.
+    struct Entry {
+        int row, col;
+        double value;
+    };
+    std::vector<Entry> m_entries;
 };
 
 // A few entries (i, j, value) of a sparse matrix: y += A x touching only those.

@@ -248,3 +248,42 @@ TEST_CASE("the fused central-difference step equals the plain formula", "[core][
     CHECK(maxRelativeDifference(v, v0) <= 1e-13);
     CHECK(maxRelativeDifference(u, u0) <= 1e-13);
 }
+
+TEST_CASE("the product by periodic stored diagonals is the row-by-row product bit for bit",
+          "[core][dynamics]") {
+    // A catenary-like mass: four DOFs per node, rows repeating with period four (elements of
+    // equal length) except near a few "droppers", and one diagonal with only two entries.
+    const int nodes = 400, n = 4 * nodes + 3;
+    std::vector<Eigen::Triplet<double>> t;
+    auto add = [&](int i, int j, double v) {
+        t.emplace_back(i, j, v);
+        if (i != j)
+            t.emplace_back(j, i, v);
+    };
+    for (int i = 0; i < n; ++i) {
+        const double h = (i / 4) % 37 == 5 ? 0.7 : 1.0;  // a shorter element now and then
+        add(i, i, 2.0 * h + 0.1 * (i % 4));
+        if (i + 4 < n)
+            add(i + 4, i, 0.5 * h - 0.05 * (i % 4));
+        if (i % 2 == 0 && i + 5 < n)
+            add(i + 5, i, 0.01 * h);
+        if (i % 2 == 1 && i + 3 < n)
+            add(i + 3, i, -0.01 * h);
+    }
+    add(802, 800, 0.125);  // a lone coupling at offset 2
+    Eigen::SparseMatrix<double> a(n, n);
+    a.setFromTriplets(t.begin(), t.end());
+    const dynamics::SymmetricDiagonals d(a);
+    CHECK(d.repeatingRows() > 0.8 * n);
+    CHECK(d.separateEntries() == 2);
+    CHECK(d.diagonals() == 4);  // offsets 0, 3, 4, 5
+    const Eigen::VectorXd x = randomVector(n, 51), f = randomVector(n, 52);
+    Eigen::VectorXd y;
+    d.multiplyAdd(f, x, y);
+    CHECK(relativeError(y, f + a * x) < 1e-15);
+    // Row by row the product takes the plain path for every row (no block of 32).
+    Eigen::VectorXd rows(n);
+    for (int i = 0; i < n; ++i)
+        d.multiplyAddRows(f.data() + i, x.data(), rows.data() + i, i, i + 1);
+    CHECK(rows == y);
+}
