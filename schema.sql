@@ -1,4 +1,4 @@
--- Catenaria catalogue, schema version 5 (PRAGMA user_version = 5, application_id 0x43415445).
+-- Catenaria catalogue, schema version 6 (PRAGMA user_version = 6, application_id 0x43415445).
 -- The one definition of the tables: db/ creates new catalogues from this file and upgrades
 -- older ones with db/migrations/. SI units in every column name. Components in use by another
 -- row are protected (ON DELETE RESTRICT); a case's own rows go with it (ON DELETE CASCADE).
@@ -200,6 +200,11 @@ CREATE TABLE cases (
   provenance TEXT NOT NULL DEFAULT '[]',          -- JSON array of {item, value, tag}
   created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')),
   modified_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')),
+  -- Schema version 6: the moving window of long lines (0 lengths = the wave rule's).
+  moving_window INTEGER NOT NULL DEFAULT 0 CHECK (moving_window IN (0, 1)),
+  moving_window_ahead_m REAL NOT NULL DEFAULT 0 CHECK (moving_window_ahead_m >= 0 AND moving_window_ahead_m < 1e6),
+  moving_window_behind_m REAL NOT NULL DEFAULT 0 CHECK (moving_window_behind_m >= 0 AND moving_window_behind_m < 1e6),
+  moving_window_attenuation REAL NOT NULL DEFAULT 0.05 CHECK (moving_window_attenuation > 0 AND moving_window_attenuation < 1),
   CHECK (end_x_m > start_x_m),
   CHECK (window_end_m > window_start_m),
   CHECK (contact_method = 'lagrange' OR contact_stiffness_N_per_m > 0),

@@ -520,7 +520,11 @@ bool Catalogue::saveCase(const SimulationCase& c, QString* error, ComponentPolic
                                      c.evaluation.windowEnd,
                                      c.evaluation.filterCutoff,
                                      sql::compactJson(up),
-                                     sql::compactJson(prov)};
+                                     sql::compactJson(prov),
+                                     s.movingWindow.enabled ? 1 : 0,
+                                     s.movingWindow.ahead,
+                                     s.movingWindow.behind,
+                                     s.movingWindow.attenuation};
         const QVariant existing = scalar(m_db, "SELECT id FROM cases WHERE name = ?", {qs(c.name)});
         qint64 id;
         if (existing.isValid()) {
@@ -536,7 +540,9 @@ bool Catalogue::saveCase(const SimulationCase& c, QString* error, ComponentPolic
                 "contact_stiffness_N_per_m = ?, implicit_mass = ?, hht_alpha = ?, "
                 "output_interval_s = ?, "
                 "snapshot_rate_hz = ?, window_start_m = ?, window_end_m = ?, filter_cutoff_hz = ?, "
-                "uplift_supports_m = ?, provenance = ?, modified_at = "
+                "uplift_supports_m = ?, provenance = ?, moving_window = ?, "
+                "moving_window_ahead_m = ?, moving_window_behind_m = ?, "
+                "moving_window_attenuation = ?, modified_at = "
                 "strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?",
                 args);
             exec(m_db, "DELETE FROM case_pantographs WHERE case_id = ?", {id});
@@ -550,9 +556,10 @@ bool Catalogue::saveCase(const SimulationCase& c, QString* error, ComponentPolic
                       "contact_stiffness_N_per_m, "
                       "implicit_mass, hht_alpha, output_interval_s, snapshot_rate_hz, "
                       "window_start_m, window_end_m, "
-                      "filter_cutoff_hz, uplift_supports_m, provenance) VALUES (?, ?, ?, ?, ?, ?, "
-                      "?, ?, ?, ?, ?, ?, ?, "
-                      "?, ?, ?, ?, ?, ?, ?, ?)",
+                      "filter_cutoff_hz, uplift_supports_m, provenance, moving_window, "
+                      "moving_window_ahead_m, moving_window_behind_m, moving_window_attenuation) "
+                      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+                      "?, ?, ?)",
                       args)
                      .lastInsertId()
                      .toLongLong();
@@ -648,7 +655,9 @@ std::optional<SimulationCase> Catalogue::loadCase(const QString& name, QString* 
                  "max_element_length_m, time_step_s, contact_method, contact_stiffness_N_per_m, "
                  "implicit_mass, "
                  "hht_alpha, output_interval_s, snapshot_rate_hz, window_start_m, window_end_m, "
-                 "filter_cutoff_hz, uplift_supports_m, provenance FROM cases WHERE name = ?",
+                 "filter_cutoff_hz, uplift_supports_m, provenance, moving_window, "
+                 "moving_window_ahead_m, moving_window_behind_m, moving_window_attenuation "
+                 "FROM cases WHERE name = ?",
                  {name});
         if (!q.next()) {
             sql::fail(error,
@@ -687,6 +696,8 @@ std::optional<SimulationCase> Catalogue::loadCase(const QString& name, QString* 
                                     o["value"].toString().toStdString(),
                                     o["tag"].toString().toStdString()});
         }
+        s.movingWindow = {q.value(21).toInt() == 1, q.value(22).toDouble(), q.value(23).toDouble(),
+                          q.value(24).toDouble()};
         QSqlQuery p = exec(m_db,
                            "SELECT pantograph_id, offset_m FROM case_pantographs WHERE case_id = ? "
                            "ORDER BY position",

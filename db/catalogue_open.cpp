@@ -102,6 +102,10 @@ int addedIn(const QString& table, const QString& column) {
         {{"pantographs", "static_force_at"}, 5},
         {{"stitch_wires", ""}, 5},
         {{"stitch_droppers", ""}, 5},
+        {{"cases", "moving_window"}, 6},
+        {{"cases", "moving_window_ahead_m"}, 6},
+        {{"cases", "moving_window_behind_m"}, 6},
+        {{"cases", "moving_window_attenuation"}, 6},
     };
     const auto it = added.find({table, column});
     return it == added.end() ? 1 : it->second;
@@ -471,7 +475,8 @@ bool Catalogue::migrate(int from, QString* error) {
         ":/catalogue/migrations/002_linkages.sql",
         ":/catalogue/migrations/003_strict_and_dropper_geometry.sql",
         ":/catalogue/migrations/004_studies.sql",
-        ":/catalogue/migrations/005_stitch_wires_and_static_force_at.sql"};
+        ":/catalogue/migrations/005_stitch_wires_and_static_force_at.sql",
+        ":/catalogue/migrations/006_moving_window.sql"};
     static_assert(std::size(kSteps) == kSchemaVersion + 1);
     if (from < 1 || from > kSchemaVersion)
         return fail(error, QObject::tr("%1: has an impossible catalogue schema number (%2).")

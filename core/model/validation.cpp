@@ -378,22 +378,22 @@ std::vector<std::string> validateCase(const SimulationCase& c) {
     const auto& w = s.movingWindow;
     if (w.enabled && s.integrator == Integrator::Explicit)
         out.push_back(
-            "solver: the moving window (\"moving_window\") needs the implicit integrator; the "
-            "explicit one cannot restart its half-step velocity when the window moves.");
+            "solver: the moving window needs the implicit integrator; the explicit one cannot "
+            "restart its half-step velocity when the window moves.");
     if (!(w.ahead >= 0.0) || !finite(w.ahead))
         out.push_back(
-            "solver: the moving window's \"ahead_m\" (length kept ahead of the leading "
-            "pantograph) must be 0 for the wave rule or positive (got " +
+            "solver: the moving window's length ahead of the leading pantograph (\"ahead_m\") "
+            "must be 0 for the wave rule or positive (got " +
             num(w.ahead) + " m).");
     if (!(w.behind >= 0.0) || !finite(w.behind))
         out.push_back(
-            "solver: the moving window's \"behind_m\" (length kept behind the last pantograph) "
-            "must be 0 for the wave rule or positive (got " +
+            "solver: the moving window's length behind the last pantograph (\"behind_m\") must "
+            "be 0 for the wave rule or positive (got " +
             num(w.behind) + " m).");
     if (!(w.attenuation > 0.0) || !(w.attenuation < 1.0))
         out.push_back(
-            "solver: the moving window's \"attenuation\" (the amplitude fraction a reflected "
-            "wave keeps) must be within (0, 1) (got " +
+            "solver: the moving window's attenuation (\"attenuation\", the amplitude fraction a "
+            "reflected wave keeps) must be within (0, 1) (got " +
             num(w.attenuation) + ").");
     const auto& e = c.evaluation;
     if (!finite(e.windowStart) || !finite(e.windowEnd) || !(e.windowEnd > e.windowStart))

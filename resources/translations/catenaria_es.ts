@@ -386,6 +386,22 @@
         <translation>frecuencia de instantáneas [Hz]</translation>
     </message>
     <message>
+        <source>moving window (on or off)</source>
+        <translation>ventana móvil (activada o no)</translation>
+    </message>
+    <message>
+        <source>moving window: length ahead of the leading pantograph [m]</source>
+        <translation>ventana móvil: longitud por delante del primer pantógrafo [m]</translation>
+    </message>
+    <message>
+        <source>moving window: length behind the last pantograph [m]</source>
+        <translation>ventana móvil: longitud por detrás del último pantógrafo [m]</translation>
+    </message>
+    <message>
+        <source>moving window: wave attenuation at the cuts</source>
+        <translation>ventana móvil: atenuación de las ondas en los cortes</translation>
+    </message>
+    <message>
         <source>evaluation window start [m]</source>
         <translation>inicio de la ventana de evaluación [m]</translation>
     </message>
@@ -1074,20 +1090,20 @@
         <translation>cálculo: el integrador implícito necesita un paso de tiempo (0 = automático es para el explícito).</translation>
     </message>
     <message>
-        <source>solver: the moving window (&quot;moving_window&quot;) needs the implicit integrator; the explicit one cannot restart its half-step velocity when the window moves.</source>
-        <translation>cálculo: la ventana móvil ("moving_window") necesita el integrador implícito; el explícito no puede reiniciar su velocidad de medio paso cuando la ventana se desplaza.</translation>
+        <source>solver: the moving window needs the implicit integrator; the explicit one cannot restart its half-step velocity when the window moves.</source>
+        <translation>cálculo: la ventana móvil necesita el integrador implícito; el explícito no puede reiniciar su velocidad de medio paso cuando la ventana se desplaza.</translation>
     </message>
     <message>
-        <source>solver: the moving window&apos;s &quot;ahead_m&quot; (length kept ahead of the leading pantograph) must be 0 for the wave rule or positive (got %1 m).</source>
-        <translation>cálculo: el "ahead_m" de la ventana móvil (longitud mantenida por delante del primer pantógrafo) debe ser 0 para la regla de ondas o positivo (es %1 m).</translation>
+        <source>solver: the moving window&apos;s attenuation (&quot;attenuation&quot;, the amplitude fraction a reflected wave keeps) must be within (0, 1) (got %1).</source>
+        <translation>cálculo: la atenuación de la ventana móvil ("attenuation", la fracción de amplitud que conserva una onda reflejada) debe estar en (0, 1) (es %1).</translation>
     </message>
     <message>
-        <source>solver: the moving window&apos;s &quot;attenuation&quot; (the amplitude fraction a reflected wave keeps) must be within (0, 1) (got %1).</source>
-        <translation>cálculo: la "attenuation" de la ventana móvil (la fracción de amplitud que conserva una onda reflejada) debe estar en (0, 1) (es %1).</translation>
+        <source>solver: the moving window&apos;s length ahead of the leading pantograph (&quot;ahead_m&quot;) must be 0 for the wave rule or positive (got %1 m).</source>
+        <translation>cálculo: la longitud de la ventana móvil por delante del primer pantógrafo ("ahead_m") debe ser 0 para la regla de ondas o positiva (es %1 m).</translation>
     </message>
     <message>
-        <source>solver: the moving window&apos;s &quot;behind_m&quot; (length kept behind the last pantograph) must be 0 for the wave rule or positive (got %1 m).</source>
-        <translation>cálculo: el "behind_m" de la ventana móvil (longitud mantenida por detrás del último pantógrafo) debe ser 0 para la regla de ondas o positivo (es %1 m).</translation>
+        <source>solver: the moving window&apos;s length behind the last pantograph (&quot;behind_m&quot;) must be 0 for the wave rule or positive (got %1 m).</source>
+        <translation>cálculo: la longitud de la ventana móvil por detrás del último pantógrafo ("behind_m") debe ser 0 para la regla de ondas o positiva (es %1 m).</translation>
     </message>
     <message>
         <source>solver: the pantographs travel %1 m per time step, more than the element length %2 m, so the contact runs past elements between steps; use at most %3 ms.</source>
@@ -2693,6 +2709,18 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
     <message>
         <source>Lagrange multipliers</source>
         <translation>multiplicadores de Lagrange</translation>
+    </message>
+    <message>
+        <source>moving window</source>
+        <translation>ventana móvil</translation>
+    </message>
+    <message>
+        <source>the line integrated only from %1 m behind the last pantograph to %2 m ahead of the leading one (reflection left ε = %3 %), at most %4 of the %5 DOFs at once, moved %6 times</source>
+        <translation>la línea integrada solo desde %1 m por detrás del último pantógrafo hasta %2 m por delante del primero (reflexión que llega ε = %3 %), como mucho %4 de los %5 GDL a la vez, desplazada %6 veces</translation>
+    </message>
+    <message>
+        <source>off: the whole line integrated</source>
+        <translation>desactivada: integrada toda la línea</translation>
     </message>
     <message>
         <source>static check of %1</source>
@@ -4417,8 +4445,56 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>Muestreo de alturas y elevaciones</translation>
     </message>
     <message>
+        <source>Integrate only the spans within reach of the pantographs</source>
+        <translation>Integrar solo los vanos al alcance de los pantógrafos</translation>
+    </message>
+    <message>
+        <source>For long lines: only the catenary a wave from a pantograph can reach and come back from is integrated; the window moves with the train at each support, spans entering it start from their static state and waves leave it through absorbing ends. Implicit integrator only. On a 100-span line it cost a tenth of the full model with σ within 0.35 % of it (docs/performance.md, Long lines).</source>
+        <translation>Para líneas largas: solo se integra la catenaria que una onda de un pantógrafo puede alcanzar y desde la que puede volver; la ventana avanza con el tren en cada apoyo, los vanos que entran parten de su estado estático y las ondas salen por extremos absorbentes. Solo con el integrador implícito. En una línea de 100 vanos costó la décima parte del modelo completo con σ a menos del 0,35 % de él (docs/performance.md, Long lines).</translation>
+    </message>
+    <message>
+        <source>Part of a wave&apos;s amplitude reflected at a window end that is still there when it is back at the pantograph, after the line&apos;s damping at the filter cut-off, % (5 % typical; smaller: a longer window, closer to the full model, slower).</source>
+        <translation>Parte de la amplitud de una onda reflejada en un extremo de la ventana que aún queda cuando vuelve al pantógrafo, tras el amortiguamiento de la línea a la frecuencia de corte del filtro, % (5 % típico; menor: ventana más larga, más próxima al modelo completo, más lenta).</translation>
+    </message>
+    <message>
+        <source>Length of line integrated ahead of the leading pantograph, m (0 = the wave rule&apos;s length, shown below).</source>
+        <translation>Longitud de línea integrada por delante del primer pantógrafo, m (0 = la longitud de la regla de ondas, indicada debajo).</translation>
+    </message>
+    <message>
+        <source>from the wave rule</source>
+        <translation>según la regla de ondas</translation>
+    </message>
+    <message>
+        <source>Length of line integrated behind the last pantograph, m (0 = the wave rule&apos;s length, shown below).</source>
+        <translation>Longitud de línea integrada por detrás del último pantógrafo, m (0 = la longitud de la regla de ondas, indicada debajo).</translation>
+    </message>
+    <message>
+        <source>Moving window (long lines)</source>
+        <translation>Ventana móvil (líneas largas)</translation>
+    </message>
+    <message>
+        <source>Reflection left at the pantograph</source>
+        <translation>Reflexión que llega al pantógrafo</translation>
+    </message>
+    <message>
+        <source>Window ahead of the leading pantograph</source>
+        <translation>Ventana por delante del primer pantógrafo</translation>
+    </message>
+    <message>
+        <source>Window behind the last pantograph</source>
+        <translation>Ventana por detrás del último pantógrafo</translation>
+    </message>
+    <message>
         <source>stable step of the explicit integrator: %1 ms, set by %2</source>
         <translation>paso estable del integrador explícito: %1 ms, fijado por %2</translation>
+    </message>
+    <message>
+        <source>Off: the whole line is integrated (the full model).</source>
+        <translation>Desactivada: se integra toda la línea (el modelo completo).</translation>
+    </message>
+    <message>
+        <source>The window reaches %1 m ahead of the leading pantograph and %2 m behind the last one (wave rule: fastest wave %3 m/s, damping %4 1/s at the filter cut-off), of a line of %5 m; it moves at every support.</source>
+        <translation>La ventana llega %1 m por delante del primer pantógrafo y %2 m por detrás del último (regla de ondas: onda más rápida %3 m/s, amortiguamiento %4 1/s a la frecuencia de corte del filtro), de una línea de %5 m; avanza en cada apoyo.</translation>
     </message>
 </context>
 <context>

@@ -1,11 +1,14 @@
 #include "ui/editor/solver_page.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 
+#include "dynamics/moving_window.hpp"
 #include "dynamics/system.hpp"
 #include "dynamics/time_integrator.hpp"
 #include "statics/line_statics.hpp"
@@ -59,6 +62,50 @@ SolverPage::SolverPage(QWidget* parent) : EditorPage(parent) {
     f->addRow(tr("HHT α (0 = average acceleration)"), m_hht);
     f->addRow(tr("Wire snapshots (animation)"), m_snapshots);
     f->addRow(tr("Output sampling of heights and uplifts"), m_output);
+
+    // The moving window of long lines.
+    m_window = new QCheckBox(tr("Integrate only the spans within reach of the pantographs"));
+    m_window->setObjectName("movingWindow");
+    m_window->setToolTip(
+        tr("For long lines: only the catenary a wave from a pantograph can reach and come back "
+           "from is integrated; the window moves with the train at each support, spans entering "
+           "it start from their static state and waves leave it through absorbing ends. "
+           "Implicit integrator only. On a 100-span line it cost a tenth of the full model with "
+           "σ within 0.35 % of it (docs/performance.md, Long lines)."));
+    m_window->setProperty("baseToolTip", m_window->toolTip());  // restored after a message
+    m_windowEps = makeSpin(-100, 100, 1, " %", "movingWindowAttenuation",
+                           tr("Part of a wave's amplitude reflected at a window end that is "
+                              "still there when it is back at the pantograph, after the line's "
+                              "damping at the filter cut-off, % (5 % typical; smaller: a longer "
+                              "window, closer to the full model, slower)."));
+    m_windowAhead = makeSpin(0, 1e5, 1, " m", "movingWindowAhead",
+                             tr("Length of line integrated ahead of the leading pantograph, m "
+                                "(0 = the wave rule's length, shown below)."));
+    m_windowAhead->setSpecialValueText(tr("from the wave rule"));
+    m_windowBehind = makeSpin(0, 1e5, 1, " m", "movingWindowBehind",
+                              tr("Length of line integrated behind the last pantograph, m "
+                                 "(0 = the wave rule's length, shown below)."));
+    m_windowBehind->setSpecialValueText(tr("from the wave rule"));
+    m_windowRule = new QLabel;
+    m_windowRule->setObjectName("movingWindowRule");
+    m_windowRule->setWordWrap(true);
+    f->addRow(tr("Moving window (long lines)"), m_window);
+    f->addRow(tr("Reflection left at the pantograph"), m_windowEps);
+    f->addRow(tr("Window ahead of the leading pantograph"), m_windowAhead);
+    f->addRow(tr("Window behind the last pantograph"), m_windowBehind);
+    f->addRow(QString(), m_windowRule);
+    connect(m_window, &QCheckBox::toggled, this, [this](bool on) {
+        edit([on](SimulationCase& c) { c.solver.movingWindow.enabled = on; });
+    });
+    connect(m_windowEps, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        edit([v](SimulationCase& c) { c.solver.movingWindow.attenuation = v / 100.0; });
+    });
+    connect(m_windowAhead, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        edit([v](SimulationCase& c) { c.solver.movingWindow.ahead = v; });
+    });
+    connect(m_windowBehind, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        edit([v](SimulationCase& c) { c.solver.movingWindow.behind = v; });
+    });
     connect(m_output, &QDoubleSpinBox::valueChanged, this, [this](double v) {
         edit([v](SimulationCase& c) { c.solver.outputInterval = v * 1e-3; });
     });
@@ -109,6 +156,47 @@ void SolverPage::load(const SimulationCase& c) {
     m_hht->setValue(c.solver.hhtAlpha);
     m_snapshots->setValue(c.solver.snapshotRate);
     m_output->setValue(c.solver.outputInterval * 1e3);
+    const auto& w = c.solver.movingWindow;
+    m_window->setChecked(w.enabled);
+    m_windowEps->setValue(w.attenuation * 100.0);
+    m_windowAhead->setValue(w.ahead);
+    m_windowBehind->setValue(w.behind);
+    showWindowLengths();
+}
+
+void SolverPage::caseEdited(const SimulationCase& c) {
+    m_case = &c;
+    showWindowLengths();
+}
+
+// The lengths the window will have, from the wave rule where a length is 0, and how much of
+// the line that is.
+void SolverPage::showWindowLengths() {
+    const bool on = m_case && m_case->solver.movingWindow.enabled;
+    for (QWidget* w : {static_cast<QWidget*>(m_windowEps), static_cast<QWidget*>(m_windowAhead),
+                       static_cast<QWidget*>(m_windowBehind)})
+        w->setEnabled(on);
+    if (!on) {
+        m_windowRule->setText(tr("Off: the whole line is integrated (the full model)."));
+        return;
+    }
+    try {
+        const dynamics::WindowLengths l = dynamics::windowLengths(*m_case);
+        double line = 0.0;
+        if (!m_case->catenaries.empty())
+            for (const Span& sp : m_case->catenaries[0].spans)
+                line += sp.length;
+        const QLocale loc;
+        m_windowRule->setText(
+            tr("The window reaches %1 m ahead of the leading pantograph and %2 m behind the "
+               "last one (wave rule: fastest wave %3 m/s, damping %4 1/s at the filter "
+               "cut-off), of a line of %5 m; it moves at every support.")
+                .arg(loc.toString(l.ahead, 'f', 0), loc.toString(l.behind, 'f', 0),
+                     loc.toString(l.waveSpeed, 'f', 1), loc.toString(l.decayRate, 'f', 2),
+                     loc.toString(line, 'f', 0)));
+    } catch (const std::exception& e) {
+        m_windowRule->setText(userErrorText(e));
+    }
 }
 
 std::vector<EditorPage::Field> SolverPage::messageFields() const {
@@ -120,7 +208,11 @@ std::vector<EditorPage::Field> SolverPage::messageFields() const {
             {"solver: the run of", m_step},
             {"solver: HHT", m_hht},
             {"solver: snapshot", m_snapshots},
-            {"solver: output", m_output}};
+            {"solver: output", m_output},
+            {"solver: the moving window needs", m_window},
+            {"solver: the moving window's length ahead", m_windowAhead},
+            {"solver: the moving window's length behind", m_windowBehind},
+            {"solver: the moving window's attenuation", m_windowEps}};
 }
 
 }  // namespace catenaria::ui

@@ -47,6 +47,18 @@ void addAppendix(ReportLayout& layout, const ReportContext& ctx) {
         s.contact == ContactMethod::Penalty
             ? QObject::tr("penalty method, contact stiffness %1 N/m").arg(s.contactStiffness)
             : QObject::tr("Lagrange multipliers"));
+    row(QObject::tr("moving window"),
+        s.movingWindow.enabled
+            ? QObject::tr("the line integrated only from %1 m behind the last pantograph to %2 m "
+                          "ahead of the leading one (reflection left ε = %3 %), at most %4 of "
+                          "the %5 DOFs at once, moved %6 times")
+                  .arg(r.windowBehind, 0, 'f', 0)
+                  .arg(r.windowAhead, 0, 'f', 0)
+                  .arg(s.movingWindow.attenuation * 100.0, 0, 'g', 3)
+                  .arg(r.integratedDofs)
+                  .arg(r.dofs)
+                  .arg(r.windowMoves)
+            : QObject::tr("off: the whole line integrated"));
     for (std::size_t i = 0; i < ctx.statics.catenaries.size(); ++i)
         row(QObject::tr("static check of %1").arg(QString::fromStdString(c.catenaries[i].name)),
             QObject::tr("%1 DOFs; largest height difference at the droppers %2 m")
