@@ -145,6 +145,6 @@ TEST_CASE("bad moving-window options are refused naming the field", "[core][dyna
             c.solver.integrator = Integrator::Explicit;
             c.solver.timeStep = 0.0;
         }),
-        "moving_window");
+        "the moving window needs the implicit integrator");
     CHECK(problems([](SimulationCase&) {}).empty());
 }
