@@ -35,6 +35,7 @@
 #include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include "ui/catalogue/catalogue_table_dialog.hpp"
 #include "ui/catalogue/safe_file_dialog.hpp"
 #include "ui/catalogue/table_titles.hpp"
 #include "ui/editor/shared_component_save.hpp"
@@ -555,109 +556,7 @@ void MainWindow::showCatalogueTable(const QString& table) {
 std::unique_ptr<QDialog> MainWindow::catalogueDialog(const QString& table) {
     if (!m_catalogue)
         return nullptr;
-    auto dialog = std::make_unique<QDialog>(this);
-    QDialog& d = *dialog;
-    d.setWindowTitle(tr("Catalogue — %1").arg(catalogueTableTitle(table)));
-    d.resize(1100, 560);
-    auto* v = new QVBoxLayout(&d);
-    // Relational fields (material, wires, linkage) are pickers of the rows they refer to.
-    auto* model = new QSqlRelationalTableModel(&d, m_catalogue->database());
-    model->setTable(table);
-    model->setJoinMode(QSqlRelationalTableModel::LeftJoin);
-    QMap<int, QString> labels;  // relational columns keep a readable name
-    auto relate = [&](const char* column, const char* other) {
-        const int i = model->fieldIndex(column);
-        if (i < 0)
-            return;
-        model->setRelation(i, QSqlRelation(other, "id", "name"));
-        labels[i] = QString(column).chopped(3);
-    };
-    relate("material_id", "materials");
-    relate("contact_wire_id", "wire_types");
-    relate("messenger_wire_id", "wire_types");
-    relate("linkage_id", "linkages");
-    relate("catenary1_id", "catenaries");
-    relate("catenary2_id", "catenaries");
-    model->setEditStrategy(QSqlTableModel::OnManualSubmit);
-    // A new pantograph's static force is the data sheets' one, at the working height.
-    if (table == "pantographs")
-        connect(model, &QSqlTableModel::primeInsert, &d, [](int, QSqlRecord& record) {
-            record.setValue("static_force_at", "working_height");
-        });
-    model->select();
-    for (auto it = labels.begin(); it != labels.end(); ++it)
-        model->setHeaderData(it.key(), Qt::Horizontal, it.value());
-    auto* view = new QTableView;
-    view->setObjectName("catalogueTable");
-    view->setModel(model);
-    view->setItemDelegate(new QSqlRelationalDelegate(view));
-    view->setSelectionBehavior(QAbstractItemView::SelectRows);
-    // The detail form of the selected row: one field per column, relational ones as pickers.
-    auto* split = new QHBoxLayout;
-    split->addWidget(view, 3);
-    auto* formBox = new QWidget;
-    formBox->setObjectName("catalogueDetail");
-    auto* form = new QFormLayout(formBox);
-    auto* mapper = new QDataWidgetMapper(&d);
-    mapper->setModel(model);
-    mapper->setItemDelegate(new QSqlRelationalDelegate(mapper));
-    mapper->setSubmitPolicy(QDataWidgetMapper::AutoSubmit);
-    for (int col = 0; col < model->columnCount(); ++col) {
-        const QString field = labels.value(col, model->record().fieldName(col));
-        if (field == "id")
-            continue;
-        QWidget* editor;
-        if (QSqlTableModel* rel = model->relationModel(col)) {
-            auto* combo = new QComboBox;
-            combo->setModel(rel);
-            combo->setModelColumn(rel->fieldIndex("name"));
-            editor = combo;
-        } else {
-            editor = new QLineEdit;
-        }
-        form->addRow(field, editor);
-        mapper->addMapping(editor, col);
-    }
-    split->addWidget(formBox, 2);
-    v->addLayout(split);
-    connect(view->selectionModel(), &QItemSelectionModel::currentRowChanged, mapper,
-            &QDataWidgetMapper::setCurrentModelIndex);
-    mapper->toFirst();
-    auto* message = new QLabel;
-    message->setObjectName("catalogueMessage");
-    message->setWordWrap(true);
-    message->setStyleSheet("color: #b00020;");
-    v->addWidget(message);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Save | QDialogButtonBox::Close);
-    auto* add = buttons->addButton(tr("New row"), QDialogButtonBox::ActionRole);
-    auto* del = buttons->addButton(tr("Delete the selected row"), QDialogButtonBox::ActionRole);
-    v->addWidget(buttons);
-    buttons->setObjectName("catalogueButtons");
-    del->setObjectName("catalogueDelete");
-    connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
-    connect(add, &QPushButton::clicked, &d, [model] { model->insertRow(model->rowCount()); });
-    connect(buttons->button(QDialogButtonBox::Save), &QPushButton::clicked, &d, [model, message] {
-        // The database's CHECK constraints and foreign keys validate; their message is shown.
-        if (!model->submitAll()) {
-            message->setText(
-                tr("Not saved: %1.").arg(db::Catalogue::errorInWords(model->lastError())));
-            model->revertAll();
-        } else {
-            message->setText(QString());
-        }
-    });
-    connect(del, &QPushButton::clicked, &d, [this, model, view, message, table] {
-        const int row = view->currentIndex().row();
-        if (row < 0)
-            return;
-        QString error;
-        const QString name = model->data(model->index(row, model->fieldIndex("name"))).toString();
-        if (!m_catalogue->remove(table, name, &error))
-            message->setText(error);
-        else
-            model->select();
-    });
-    return dialog;
+    return makeCatalogueTableDialog(this, *m_catalogue, table);
 }
 
 void MainWindow::importCase() {

@@ -1951,22 +1951,6 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>Duplicar como variante</translation>
     </message>
     <message>
-        <source>Catalogue — %1</source>
-        <translation>Catálogo — %1</translation>
-    </message>
-    <message>
-        <source>New row</source>
-        <translation>Fila nueva</translation>
-    </message>
-    <message>
-        <source>Delete the selected row</source>
-        <translation>Borrar la fila seleccionada</translation>
-    </message>
-    <message>
-        <source>Not saved: %1.</source>
-        <translation>No guardado: %1.</translation>
-    </message>
-    <message>
         <source>Import case</source>
         <translation>Importar caso</translation>
     </message>
@@ -2405,6 +2389,26 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
     <message>
         <source>contact force of pantograph 1, filtered [N] along the line</source>
         <translation>fuerza de contacto del pantógrafo 1, filtrada [N] a lo largo de la línea</translation>
+    </message>
+    <message>
+        <source>Catalogue — %1</source>
+        <translation>Catálogo — %1</translation>
+    </message>
+    <message>
+        <source>%1 — the field &quot;%2&quot; of the catalogue&apos;s %3; Save checks it against the catalogue&apos;s rules and says what is wrong.</source>
+        <translation>%1 — el campo "%2" de %3 del catálogo; Guardar lo comprueba con las reglas del catálogo y dice qué está mal.</translation>
+    </message>
+    <message>
+        <source>New row</source>
+        <translation>Fila nueva</translation>
+    </message>
+    <message>
+        <source>Delete the selected row</source>
+        <translation>Borrar la fila seleccionada</translation>
+    </message>
+    <message>
+        <source>Not saved: %1.</source>
+        <translation>No guardado: %1.</translation>
     </message>
     <message>
         <source>Catenaria catalogue listing</source>

@@ -5,7 +5,10 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEventLoop>
+#include <QFormLayout>
+#include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QPlainTextEdit>
 #include <QProgressBar>
@@ -214,6 +217,47 @@ TEST_CASE("the interface speaks Spanish when asked", "[ui][gui][language]") {
         test::saveScreenshot(w, "main_window_es");
     }
     REQUIRE(ui::installLanguage(app, "en"));
+}
+
+TEST_CASE("catalogue maintenance speaks in words with units, every field has a tooltip",
+          "[ui][gui][catalogue]") {
+    test::application();
+    QTemporaryDir dir;
+    ui::MainWindow w(dir.filePath("catalogue.sqlite"));
+    for (const QString& table : db::Catalogue::listableTables()) {
+        INFO(table.toStdString());
+        auto d = w.catalogueDialog(table);
+        REQUIRE(d);
+        auto* view = d->findChild<QTableView*>("catalogueTable");
+        REQUIRE(view);
+        const auto* model = view->model();
+        for (int c = 0; c < model->columnCount(); ++c) {
+            if (view->isColumnHidden(c))
+                continue;
+            const QString header = model->headerData(c, Qt::Horizontal).toString();
+            INFO(header.toStdString());
+            CHECK_FALSE(header.contains('_'));  // never an SQL column name
+            CHECK_FALSE(model->headerData(c, Qt::Horizontal, Qt::ToolTipRole).toString().isEmpty());
+        }
+        const auto* detail = d->findChild<QWidget*>("catalogueDetail");
+        REQUIRE(detail);
+        auto* form = qobject_cast<QFormLayout*>(detail->layout());
+        REQUIRE(form);
+        for (int r = 0; r < form->rowCount(); ++r) {
+            auto* label = qobject_cast<QLabel*>(form->itemAt(r, QFormLayout::LabelRole)->widget());
+            QWidget* field = form->itemAt(r, QFormLayout::FieldRole)->widget();
+            REQUIRE(label);
+            REQUIRE(field);
+            INFO(label->text().toStdString());
+            CHECK_FALSE(label->text().contains('_'));
+            CHECK(field->toolTip().contains(field->objectName()));  // words, then the stored name
+        }
+        if (table == "wire_types") {
+            d->show();
+            QApplication::processEvents();
+            test::saveScreenshot(*d, "catalogue_wire_types_words");
+        }
+    }
 }
 
 TEST_CASE("catalogue maintenance: table, detail form with pickers, protected deletion",
