@@ -13,52 +13,133 @@ typedef double Vec8 __attribute__((vector_size(64), aligned(8)));
 #define CATENARIA_AT(V, ptr) (*reinterpret_cast<V*>(ptr))
 #define CATENARIA_CAT(V, ptr) (*reinterpret_cast<const V*>(ptr))
 
-// L D Lᵀ y = b in every lane; y holds b on entry. V: the hardware vector, P lanes, NV = P/width
-// vectors per row. Forward, row r: t = b_r − Σ_k L(r, r − W + k) t_{r−W+k}, the oldest row
-// first and the row just computed last, so the chain from one row to the next is one
-// multiply-add. Backward (Lᵀ row by row): y_r = t_r / D_r − Σ_j L(r + j, r) y_{r+j}, the
-// farthest row first. The W rows a row needs are kept in registers (`win`): through memory,
-// each link of the chain would also wait for the store to reach the next load.
+typedef long long Mask4 __attribute__((vector_size(32)));
+
+// 4×4 transpose: rows v[0 … 3] in, columns out (its own inverse).
+[[gnu::always_inline]] inline void transpose4(Vec4* v) {
+    const Vec4 t0 = __builtin_shuffle(v[0], v[1], Mask4{0, 4, 2, 6});
+    const Vec4 t1 = __builtin_shuffle(v[0], v[1], Mask4{1, 5, 3, 7});
+    const Vec4 t2 = __builtin_shuffle(v[2], v[3], Mask4{0, 4, 2, 6});
+    const Vec4 t3 = __builtin_shuffle(v[2], v[3], Mask4{1, 5, 3, 7});
+    v[0] = __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5});
+    v[1] = __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5});
+    v[2] = __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7});
+    v[3] = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
+}
+
+template <int P>
+[[gnu::always_inline]] inline int commonCount(const int* count) {
+    int c = count[0];
+    for (int p = 1; p < P; ++p)
+        c = std::min(c, count[p]);
+    return c;
+}
+
+// Rows r … r+3 of every block, read from the global vector, as lane rows out[i][0 … NV): four
+// rows of four blocks per 4×4 register transpose, then regrouped into the vectors V.
+template <class V, int P>
+[[gnu::always_inline]] inline void loadFourRows(double* const* block, int r,
+                                                V (*out)[P / (sizeof(V) / sizeof(double))]) {
+    constexpr int S = sizeof(V) / sizeof(double);
+    Vec4 quad[P / 4][4];
+#pragma GCC unroll 4
+    for (int k = 0; k < P / 4; ++k) {
+        for (int i = 0; i < 4; ++i)
+            quad[k][i] = CATENARIA_CAT(Vec4, block[4 * k + i] + r);
+        transpose4(quad[k]);
+    }
+#pragma GCC unroll 4
+    for (int i = 0; i < 4; ++i) {
+        if constexpr (S == 4) {
+            for (int k = 0; k < P / 4; ++k)
+                out[i][k] = quad[k][i];
+        } else if constexpr (S == 8) {
+            for (int v = 0; v < P / 8; ++v)
+                out[i][v] = __builtin_shufflevector(quad[2 * v][i], quad[2 * v + 1][i], 0, 1, 2, 3,
+                                                    4, 5, 6, 7);
+        } else {
+            static_assert(S == 2);
+            for (int k = 0; k < P / 4; ++k) {
+                out[i][2 * k] = __builtin_shufflevector(quad[k][i], quad[k][i], 0, 1);
+                out[i][2 * k + 1] = __builtin_shufflevector(quad[k][i], quad[k][i], 2, 3);
+            }
+        }
+    }
+}
+
+// One forward row: t (b_r on entry) −= Σ_k L(r, r − W + k) t_{r−W+k}, stored to y row r; the
+// window moves on by one row.
 template <class V, int P, int W>
-[[gnu::always_inline]] inline void substitute(const double* __restrict l,
-                                              const double* __restrict invD, double* __restrict y,
-                                              int len) {
+[[gnu::always_inline]] inline void forwardRow(const double* __restrict l, double* __restrict y,
+                                              int r, V* t,
+                                              V (*win)[P / (sizeof(V) / sizeof(double))]) {
+    constexpr int S = sizeof(V) / sizeof(double);
+    constexpr int NV = P / S;
+    const double* lr = l + static_cast<std::size_t>(r) * W * P;
+    double* yr = y + static_cast<std::size_t>(r) * P;
+#pragma GCC unroll 16
+    for (int k = 0; k < W; ++k)
+#pragma GCC unroll 8
+        for (int v = 0; v < NV; ++v)
+            t[v] -= CATENARIA_CAT(V, lr + k * P + v * S) * win[k][v];
+#pragma GCC unroll 8
+    for (int v = 0; v < NV; ++v) {
+        CATENARIA_AT(V, yr + v * S) = t[v];
+#pragma GCC unroll 16
+        for (int k = 0; k + 1 < W; ++k)
+            win[k][v] = win[k + 1][v];
+        win[W - 1][v] = t[v];
+    }
+}
+
+// L D Lᵀ y = b in every lane, b read from the blocks' rows of the global vector and y in lane
+// layout. V: the hardware vector, P lanes, NV = P/width vectors per row. Forward, row r:
+// t = b_r − Σ_k L(r, r − W + k) t_{r−W+k}, the oldest row first and the row just computed last,
+// so the chain from one row to the next is one multiply-add. Backward (Lᵀ row by row):
+// y_r = t_r / D_r − Σ_j L(r + j, r) y_{r+j}, the farthest row first. The W rows a row needs are
+// kept in registers (`win`): through memory, each link of the chain would also wait for the
+// store to reach the next load. The forward pass reads b itself, four rows at a time through a
+// register transpose, while all blocks have those rows; the rest are gathered into y first.
+template <class V, int P, int W>
+[[gnu::always_inline]] inline void substitute(const LaneSolveArgs& a) {
     constexpr int S = sizeof(V) / sizeof(double);
     constexpr int NV = P / S;
     static_assert(NV * S == P);
+    const double* __restrict l = a.l;
+    const double* __restrict invD = a.invD;
+    double* __restrict y = a.y;
+    const int len = a.len;
+    const int fused = commonCount<P>(a.count) / 4 * 4;
+    for (int p = 0; p < P; ++p)
+        for (int q = fused; q < len; ++q)
+            y[static_cast<std::size_t>(q) * P + p] = q < a.count[p] ? a.block[p][q] : 0.0;
     V win[W][NV];
 #pragma GCC unroll 16
     for (int k = 0; k < W; ++k)
 #pragma GCC unroll 8
         for (int v = 0; v < NV; ++v)
             win[k][v] = V{};
-    for (int r = 0; r < len; ++r) {
-        const double* lr = l + static_cast<std::size_t>(r) * W * P;
-        double* yr = y + static_cast<std::size_t>(r) * P;
+    int r = 0;
+    for (; r < fused; r += 4) {
+        V in[4][NV];
+        loadFourRows<V, P>(a.block, r, in);
+#pragma GCC unroll 4
+        for (int i = 0; i < 4; ++i)
+            forwardRow<V, P, W>(l, y, r + i, in[i], win);
+    }
+    for (; r < len; ++r) {
         V t[NV];
 #pragma GCC unroll 8
         for (int v = 0; v < NV; ++v)
-            t[v] = CATENARIA_CAT(V, yr + v * S);
-#pragma GCC unroll 16
-        for (int k = 0; k < W; ++k)
-#pragma GCC unroll 8
-            for (int v = 0; v < NV; ++v)
-                t[v] -= CATENARIA_CAT(V, lr + k * P + v * S) * win[k][v];
-#pragma GCC unroll 8
-        for (int v = 0; v < NV; ++v) {
-            CATENARIA_AT(V, yr + v * S) = t[v];
-#pragma GCC unroll 16
-            for (int k = 0; k + 1 < W; ++k)
-                win[k][v] = win[k + 1][v];
-            win[W - 1][v] = t[v];
-        }
+            t[v] = CATENARIA_CAT(V, y + static_cast<std::size_t>(r) * P + v * S);
+        forwardRow<V, P, W>(l, y, r, t, win);
     }
 #pragma GCC unroll 16
     for (int k = 0; k < W; ++k)
 #pragma GCC unroll 8
         for (int v = 0; v < NV; ++v)
             win[k][v] = V{};
-    for (int r = len - 1; r >= 0; --r) {
+    for (r = len - 1; r >= 0; --r) {
         double* yr = y + static_cast<std::size_t>(r) * P;
         V t[NV];
 #pragma GCC unroll 8
@@ -104,28 +185,6 @@ template <int P>
                      y[static_cast<std::size_t>(r + j) * P + p];
             y[static_cast<std::size_t>(r) * P + p] = t;
         }
-}
-
-typedef long long Mask4 __attribute__((vector_size(32)));
-
-// 4×4 transpose: rows v[0 … 3] in, columns out (its own inverse).
-[[gnu::always_inline]] inline void transpose4(Vec4* v) {
-    const Vec4 t0 = __builtin_shuffle(v[0], v[1], Mask4{0, 4, 2, 6});
-    const Vec4 t1 = __builtin_shuffle(v[0], v[1], Mask4{1, 5, 3, 7});
-    const Vec4 t2 = __builtin_shuffle(v[2], v[3], Mask4{0, 4, 2, 6});
-    const Vec4 t3 = __builtin_shuffle(v[2], v[3], Mask4{1, 5, 3, 7});
-    v[0] = __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5});
-    v[1] = __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5});
-    v[2] = __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7});
-    v[3] = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
-}
-
-template <int P>
-[[gnu::always_inline]] inline int commonCount(const int* count) {
-    int c = count[0];
-    for (int p = 1; p < P; ++p)
-        c = std::min(c, count[p]);
-    return c;
 }
 
 // Global layout → lanes: four rows of four blocks per round through a register transpose;
@@ -237,25 +296,25 @@ template <int P>
 
 template <class V, int P>
 [[gnu::always_inline]] inline void blockSolvesFor(const LaneSolveArgs& a) {
-    gather<P>(a);
     switch (a.w) {
         case 1:
-            return substitute<V, P, 1>(a.l, a.invD, a.y, a.len);
+            return substitute<V, P, 1>(a);
         case 2:
-            return substitute<V, P, 2>(a.l, a.invD, a.y, a.len);
+            return substitute<V, P, 2>(a);
         case 3:
-            return substitute<V, P, 3>(a.l, a.invD, a.y, a.len);
+            return substitute<V, P, 3>(a);
         case 4:
-            return substitute<V, P, 4>(a.l, a.invD, a.y, a.len);
+            return substitute<V, P, 4>(a);
         case 5:
-            return substitute<V, P, 5>(a.l, a.invD, a.y, a.len);
+            return substitute<V, P, 5>(a);
         case 6:
-            return substitute<V, P, 6>(a.l, a.invD, a.y, a.len);
+            return substitute<V, P, 6>(a);
         case 7:
-            return substitute<V, P, 7>(a.l, a.invD, a.y, a.len);
+            return substitute<V, P, 7>(a);
         case 8:
-            return substitute<V, P, 8>(a.l, a.invD, a.y, a.len);
+            return substitute<V, P, 8>(a);
         default:
+            gather<P>(a);
             return substituteGeneric<P>(a.l, a.invD, a.y, a.len, a.w);
     }
 }
