@@ -86,10 +86,9 @@ class Newmark final : public TimeIntegrator {
             m_massDiagonals.multiplyAdd(sys.load(), m_p, m_rhs);
             m_extra.multiplyAdd(m_q, m_rhs);
             clock.mark(Phase::Product);
-            m_factor.solveInPlace(m_rhs);
+            // u_lin = K_eff⁻¹ r + (β/b)∘q, the d∘q added as the solve writes back.
+            m_factor.solveInPlace(m_rhs, m_gb, m_q);
             clock.mark(Phase::Substitution);
-            addProduct(m_gb, m_q, m_rhs);
-            clock.mark(Phase::Product);
         } else {
             linearPredictor(s, clock);
         }

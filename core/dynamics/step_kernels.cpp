@@ -124,13 +124,6 @@ void predictors(const double* cs, const double* __restrict u, const double* __re
 }
 
 CATENARIA_SIMD_CLONES
-void addProductLoop(const double* __restrict d, const double* __restrict q, double* __restrict x,
-                    int n) {
-    for (int i = 0; i < n; ++i)
-        x[i] += d[i] * q[i];
-}
-
-CATENARIA_SIMD_CLONES
 void updateLoop(double c0, double c1, double c2, double dt, double gamma,
                 const double* __restrict u1, const double* __restrict u, double* __restrict v,
                 double* __restrict a, int n) {
@@ -287,10 +280,6 @@ void newmarkPredictors(const double c[6], const Eigen::VectorXd& u, const Eigen:
     p.resize(n);
     q.resize(n);
     predictors(c, u.data(), v.data(), a.data(), pq.data(), p.data(), q.data(), n);
-}
-
-void addProduct(const Eigen::VectorXd& d, const Eigen::VectorXd& q, Eigen::VectorXd& x) {
-    addProductLoop(d.data(), q.data(), x.data(), static_cast<int>(x.size()));
 }
 
 void centralDifferenceStep(const SymmetricDiagonals& negK, const SparseEntries& negExtra,

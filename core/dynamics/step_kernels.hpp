@@ -65,9 +65,6 @@ void newmarkPredictors(const double c[6], const Eigen::VectorXd& u, const Eigen:
                        const Eigen::VectorXd& a, const Eigen::VectorXd& pq, Eigen::VectorXd& p,
                        Eigen::VectorXd& q);
 
-// x += d∘q.
-void addProduct(const Eigen::VectorXd& d, const Eigen::VectorXd& q, Eigen::VectorXd& x);
-
 // The Newmark update to the solution u1 of the step (u1 is left unspecified on return):
 //   a₁ = c0 (u1 − u) − c1 v − c2 a,  v += dt ((1 − γ) a + γ a₁),  a = a₁,  u = u1.
 void newmarkUpdate(double c0, double c1, double c2, double dt, double gamma, Eigen::VectorXd& u1,
