@@ -12,24 +12,29 @@ namespace {
 using Triplets = std::vector<Eigen::Triplet<double>>;
 
 // m == nullptr: no mass matrices (the statics), the weight still enters the load.
-void addBeam(const CatenaryMesh& mesh, Wire wire, const CatenaryWire& w, Triplets& k, Triplets* m,
+// k == nullptr: no stiffness matrix (the loads only).
+void addBeam(const CatenaryMesh& mesh, Wire wire, const CatenaryWire& w, Triplets* k, Triplets* m,
              Vector& lumped, Vector& load, int first = 0, int last = -1) {
     if (last < 0)
         last = mesh.nodeCount() - 1;
-    k.reserve(k.size() + 16 * static_cast<std::size_t>(std::max(0, last - first)));
+    if (k)
+        k->reserve(k->size() + 16 * static_cast<std::size_t>(std::max(0, last - first)));
     if (m)
         m->reserve(m->size() + 16 * static_cast<std::size_t>(std::max(0, last - first)));
     for (int e = first; e < last; ++e) {
         const double h = mesh.elementLength(e);
-        const Matrix4 ke = bendingStiffness(w.type.ei, h) + geometricStiffness(w.tension, h);
-        const Matrix4 me = consistentMass(w.type.linearMass, h);
+        const Matrix4 ke =
+            k ? Matrix4(bendingStiffness(w.type.ei, h) + geometricStiffness(w.tension, h))
+              : Matrix4::Zero();
+        const Matrix4 me = m ? consistentMass(w.type.linearMass, h) : Matrix4::Zero();
         const Vector4 ml = lumpedMass(w.type.linearMass, h);
         const Vector4 fe = uniformLoad(-w.type.linearMass * kGravity, h);
         const int idx[4] = {mesh.fullIndex(e, wire, false), mesh.fullIndex(e, wire, true),
                             mesh.fullIndex(e + 1, wire, false), mesh.fullIndex(e + 1, wire, true)};
         for (int i = 0; i < 4; ++i) {
             for (int j = 0; j < 4; ++j) {
-                k.emplace_back(idx[i], idx[j], ke(i, j));
+                if (k)
+                    k->emplace_back(idx[i], idx[j], ke(i, j));
                 if (m)
                     m->emplace_back(idx[i], idx[j], me(i, j));
             }
@@ -55,7 +60,8 @@ CatenaryMatrices assembleCatenary(const CatenaryMesh& mesh, const CatenaryDesign
                                   AssemblyTerms terms) {
     const Catenary& cat = mesh.catenary();
     const int nFull = mesh.fullDofCount();
-    Triplets kt, mtStore;
+    Triplets ktStore, mtStore;
+    Triplets* kt = terms.stiffness ? &ktStore : nullptr;
     Triplets* mt = terms.dynamicMatrices ? &mtStore : nullptr;
     Vector lumped = Vector::Zero(nFull), load = Vector::Zero(nFull);
 
@@ -85,10 +91,12 @@ CatenaryMatrices assembleCatenary(const CatenaryMesh& mesh, const CatenaryDesign
             addPointMass(mw, d.type.clampMassMessenger + half, mt, lumped, load);
         if (terms.droppers && dd) {
             const double k = dd->stiffness;
-            kt.emplace_back(cw, cw, k);
-            kt.emplace_back(mw, mw, k);
-            kt.emplace_back(cw, mw, -k);
-            kt.emplace_back(mw, cw, -k);
+            if (kt) {
+                kt->emplace_back(cw, cw, k);
+                kt->emplace_back(mw, mw, k);
+                kt->emplace_back(cw, mw, -k);
+                kt->emplace_back(mw, cw, -k);
+            }
             load[mw] += k * dd->length;
             load[cw] -= k * dd->length;
         }
@@ -105,20 +113,22 @@ CatenaryMatrices assembleCatenary(const CatenaryMesh& mesh, const CatenaryDesign
             addPointMass(cw, sup.steadyArm.mass, mt, lumped, load);
             if (terms.supportSprings && sup.steadyArm.stiffness > 0.0 &&
                 s < design.contactSupportHeight.size()) {
-                kt.emplace_back(cw, cw, sup.steadyArm.stiffness);
+                if (kt)
+                    kt->emplace_back(cw, cw, sup.steadyArm.stiffness);
                 load[cw] += sup.steadyArm.stiffness * design.contactSupportHeight[s];
             }
         }
         if (terms.messengerWire && terms.supportSprings && !sup.messengerSupport.fixed &&
             s < design.messengerSpringRest.size() && !std::isnan(design.messengerSpringRest[s])) {
-            kt.emplace_back(mw, mw, sup.messengerSupport.stiffness);
+            if (kt)
+                kt->emplace_back(mw, mw, sup.messengerSupport.stiffness);
             load[mw] += sup.messengerSupport.stiffness * design.messengerSpringRest[s];
         }
     }
 
     CatenaryMatrices out;
     out.fullStiffness.resize(nFull, nFull);
-    out.fullStiffness.setFromTriplets(kt.begin(), kt.end());
+    out.fullStiffness.setFromTriplets(ktStore.begin(), ktStore.end());
     out.fullLoad = load;
     out.freeToFull = mesh.freeToFull();
     if (!terms.dynamicMatrices)

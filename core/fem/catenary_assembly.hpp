@@ -58,6 +58,9 @@ struct AssemblyTerms {
     // The mass matrices and the free-DOF blocks (stiffness, mass, lumped mass). The statics need
     // only fullStiffness and fullLoad: without these the assembly allocates about a third.
     bool dynamicMatrices = true;
+    // The stiffness matrix (fullStiffness, and stiffness with dynamicMatrices); false: only the
+    // loads, for the dropper-length calculation's rounds after its first.
+    bool stiffness = true;
 };
 
 CatenaryMatrices assembleCatenary(const CatenaryMesh& mesh, const CatenaryDesign& design,

@@ -12,33 +12,50 @@ namespace catenaria::statics {
 using fem::fullIndex;
 using fem::Wire;
 
-fem::Vector solvePrescribed(const fem::SparseMatrix& k, const fem::Vector& f,
-                            const std::vector<int>& unknown, const std::vector<int>& prescribed,
-                            const fem::Vector& prescribedValues, fem::Vector* reactions) {
-    fem::Vector y = fem::Vector::Zero(k.rows());
-    for (std::size_t i = 0; i < prescribed.size(); ++i)
-        y[prescribed[i]] = prescribedValues[static_cast<int>(i)];
-    const fem::SparseMatrix kuu = fem::selectBlock(k, unknown, unknown);
-    const fem::SparseMatrix kup = fem::selectBlock(k, unknown, prescribed);
-    fem::Vector rhs(static_cast<int>(unknown.size()));
-    for (std::size_t i = 0; i < unknown.size(); ++i)
-        rhs[static_cast<int>(i)] = f[unknown[i]];
-    rhs -= kup * prescribedValues;
-    linalg::SparseFactor factor;
-    if (!factor.factorize(kuu))
+struct PrescribedSolver::Factor {
+    linalg::SparseFactor f;
+};
+
+PrescribedSolver::PrescribedSolver(const fem::SparseMatrix& k, std::vector<int> unknown,
+                                   std::vector<int> prescribed)
+    : m_k(k),
+      m_unknown(std::move(unknown)),
+      m_prescribed(std::move(prescribed)),
+      m_factor(std::make_unique<Factor>()) {
+    m_kup = fem::selectBlock(m_k, m_unknown, m_prescribed);
+    if (!m_factor->f.factorize(fem::selectBlock(m_k, m_unknown, m_unknown)))
         throw RunError(
             "statics: the catenary's stiffness matrix is singular (is every wire held "
             "somewhere?).");
-    const fem::Vector yu = factor.solve(rhs);
-    for (std::size_t i = 0; i < unknown.size(); ++i)
-        y[unknown[i]] = yu[static_cast<int>(i)];
+}
+
+PrescribedSolver::~PrescribedSolver() = default;
+
+fem::Vector PrescribedSolver::solve(const fem::Vector& f, const fem::Vector& prescribedValues,
+                                    fem::Vector* reactions) const {
+    fem::Vector y = fem::Vector::Zero(m_k.rows());
+    for (std::size_t i = 0; i < m_prescribed.size(); ++i)
+        y[m_prescribed[i]] = prescribedValues[static_cast<int>(i)];
+    fem::Vector rhs(static_cast<int>(m_unknown.size()));
+    for (std::size_t i = 0; i < m_unknown.size(); ++i)
+        rhs[static_cast<int>(i)] = f[m_unknown[i]];
+    rhs -= m_kup * prescribedValues;
+    const fem::Vector yu = m_factor->f.solve(rhs);
+    for (std::size_t i = 0; i < m_unknown.size(); ++i)
+        y[m_unknown[i]] = yu[static_cast<int>(i)];
     if (reactions) {
-        const fem::Vector ky = k * y;
-        reactions->resize(static_cast<int>(prescribed.size()));
-        for (std::size_t i = 0; i < prescribed.size(); ++i)
-            (*reactions)[static_cast<int>(i)] = ky[prescribed[i]] - f[prescribed[i]];
+        const fem::Vector ky = m_k * y;
+        reactions->resize(static_cast<int>(m_prescribed.size()));
+        for (std::size_t i = 0; i < m_prescribed.size(); ++i)
+            (*reactions)[static_cast<int>(i)] = ky[m_prescribed[i]] - f[m_prescribed[i]];
     }
     return y;
+}
+
+fem::Vector solvePrescribed(const fem::SparseMatrix& k, const fem::Vector& f,
+                            const std::vector<int>& unknown, const std::vector<int>& prescribed,
+                            const fem::Vector& prescribedValues, fem::Vector* reactions) {
+    return PrescribedSolver(k, unknown, prescribed).solve(f, prescribedValues, reactions);
 }
 
 namespace {
@@ -134,15 +151,21 @@ fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::str
     mwValues = Eigen::Map<fem::Vector>(mwv.data(), static_cast<int>(mwv.size()));
 
     fem::Vector cwState, mwState, cwReact, mwReact;
+    // Each wire's stiffness does not depend on the droppers' lengths: assembled and factorized
+    // once; the rounds change only the loads (the droppers' weights and preloads).
+    fem::AssemblyTerms cwTerms{true, false, false, false, false, false};
+    fem::AssemblyTerms mwTerms{false, true, false, false, true, false};
+    const PrescribedSolver cwSolver(fem::assembleCatenary(mesh, design, cwTerms).fullStiffness,
+                                    cwUnknown, cwPrescribed);
+    const PrescribedSolver mwSolver(fem::assembleCatenary(mesh, design, mwTerms).fullStiffness,
+                                    mwUnknown, mwPrescribed);
+    cwTerms.stiffness = mwTerms.stiffness = false;
     for (int round = 0; round < 20; ++round) {
         // 1. Contact wire held at the droppers: reactions = preloads.
-        const auto cwm = fem::assembleCatenary(
-            mesh, design, fem::AssemblyTerms{true, false, false, false, false, false});
-        cwState = solvePrescribed(cwm.fullStiffness, cwm.fullLoad, cwUnknown, cwPrescribed,
-                                  cwValues, &cwReact);
+        const auto cwm = fem::assembleCatenary(mesh, design, cwTerms);
+        cwState = cwSolver.solve(cwm.fullLoad, cwValues, &cwReact);
         // 2. Messenger held at the supports, loaded by the preloads.
-        auto mwm = fem::assembleCatenary(
-            mesh, design, fem::AssemblyTerms{false, true, false, false, true, false});
+        auto mwm = fem::assembleCatenary(mesh, design, mwTerms);
         std::size_t pi = 0;
         for (std::size_t i = 0; i < drops.size(); ++i) {
             while (cwPrescribed[pi] != fullIndex(drops[i].node, Wire::Contact, false))
@@ -150,8 +173,7 @@ fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::str
             design.droppers[i].preload = cwReact[static_cast<int>(pi)];
             mwm.fullLoad[upperIndex(mesh, drops[i])] -= design.droppers[i].preload;
         }
-        mwState = solvePrescribed(mwm.fullStiffness, mwm.fullLoad, mwUnknown, mwPrescribed,
-                                  mwValues, &mwReact);
+        mwState = mwSolver.solve(mwm.fullLoad, mwValues, &mwReact);
         // 3. Lengths.
         double change = 0.0;
         for (std::size_t i = 0; i < drops.size(); ++i) {

@@ -12,6 +12,7 @@
 // by the messenger reactions) and solved under gravity: it must reproduce the design.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -46,5 +47,24 @@ std::vector<dynamics::NonlinearElement> dropperElements(const fem::CatenaryMesh&
 fem::Vector solvePrescribed(const fem::SparseMatrix& k, const fem::Vector& f,
                             const std::vector<int>& unknown, const std::vector<int>& prescribed,
                             const fem::Vector& prescribedValues, fem::Vector* reactions);
+
+// The same for one K and one split into unknown / prescribed DOFs and many load vectors: K_uu
+// is factorized once (the dropper-length calculation solves each wire once per round with only
+// the loads changed). Each solve gives the numbers solvePrescribed gives, bit for bit.
+class PrescribedSolver {
+  public:
+    // Throws RunError when K_uu is singular (a wire held nowhere).
+    PrescribedSolver(const fem::SparseMatrix& k, std::vector<int> unknown,
+                     std::vector<int> prescribed);
+    ~PrescribedSolver();
+    fem::Vector solve(const fem::Vector& f, const fem::Vector& prescribedValues,
+                      fem::Vector* reactions) const;
+
+  private:
+    struct Factor;
+    fem::SparseMatrix m_k, m_kup;
+    std::vector<int> m_unknown, m_prescribed;
+    std::unique_ptr<Factor> m_factor;
+};
 
 }  // namespace catenaria::statics
