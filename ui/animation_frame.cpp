@@ -1,4 +1,5 @@
 #include "ui/animation_frame.hpp"
+#include "ui/language.hpp"
 
 #include <QObject>
 #include <QPainterPath>
@@ -162,9 +163,9 @@ void drawAnimationFrame(QPainter& p, QSize size, const SimulationCase& c,
     p.setFont(QFont("DejaVu Sans", 11));
     p.drawText(QPointF(45, 22), QObject::tr("%1   t = %2 s   x = %3 m   vertical exaggeration × %4")
                                     .arg(QString::fromStdString(c.name))
-                                    .arg(snap.time, 0, 'f', 2)
-                                    .arg(lead, 0, 'f', 1)
-                                    .arg(o.exaggeration, 0, 'f', 0));
+                                    .arg(localNumber(snap.time, 2))
+                                    .arg(localNumber(lead, 1))
+                                    .arg(localNumber(o.exaggeration, 0)));
 
     // Contact-force trace of the leading pantograph, up to now.
     const QRectF trace(40, top + 10, w - 80, h - top - 40);
@@ -184,7 +185,7 @@ void drawAnimationFrame(QPainter& p, QSize size, const SimulationCase& c,
         p.setPen(QPen(QColor(230, 230, 230), 1));
         p.drawLine(QPointF(trace.left(), FY(f)), QPointF(trace.right(), FY(f)));
         p.setPen(Qt::darkGray);
-        p.drawText(QPointF(4, FY(f) + 4), QString::number(f, 'f', 0));
+        p.drawText(QPointF(4, FY(f) + 4), localNumber(f, 0));
     }
     QPainterPath fp;
     bool started = false;

@@ -1,4 +1,5 @@
 #include "ui/diagrams.hpp"
+#include "ui/language.hpp"
 
 #include <qcustomplot.h>
 
@@ -18,6 +19,7 @@ QColor colour(int i) {
 }
 
 void style(QCustomPlot& p, const QString& title, const QString& xl, const QString& yl) {
+    p.setLocale(numberLocale());  // the axes' numbers in the interface's digits
     p.clearPlottables();
     p.clearItems();
     p.plotLayout()->insertRow(0);
@@ -99,8 +101,8 @@ void markLine(QCustomPlot& p, const SimulationCase& c) {
     label->setFont(QFont("DejaVu Sans", 8));
     label->setColor(QColor(150, 100, 0));
     label->setText(QObject::tr("evaluation window %1–%2 m")
-                       .arg(e.windowStart, 0, 'f', 0)
-                       .arg(e.windowEnd, 0, 'f', 0));
+                       .arg(localNumber(e.windowStart, 0))
+                       .arg(localNumber(e.windowEnd, 0)));
 }
 
 QCPItemStraightLine* hline(QCustomPlot& p, double y, const QColor& c, Qt::PenStyle s) {
@@ -136,7 +138,9 @@ void efforts(QCustomPlot& p, const SimulationCase& c, const dynamics::Simulation
         samplesOnLine(c, ps.position, ps.totalFiltered, xs, ys);
         addDecimated(f, xs, ys);
         f->setPen(QPen(colour(static_cast<int>(i)), 1.6));
-        f->setName(QObject::tr("pantograph %1, 0–%2 Hz").arg(i + 1).arg(c.evaluation.filterCutoff));
+        f->setName(QObject::tr("pantograph %1, 0–%2 Hz")
+                       .arg(i + 1)
+                       .arg(localNumber(c.evaluation.filterCutoff)));
         if (ps.contacts.size() > 1)
             for (std::size_t j = 0; j < ps.contacts.size(); ++j) {
                 auto* g = p.addGraph();
@@ -219,8 +223,9 @@ void distribution(QCustomPlot& p, const SimulationCase& c, const dynamics::Simul
     }
     normal->setData(xs, ys);
     normal->setPen(QPen(QColor(214, 39, 40), 1.6));
-    normal->setName(
-        QObject::tr("normal fit: Fm %1 N, σ %2 N").arg(s.mean, 0, 'f', 1).arg(s.sigma, 0, 'f', 1));
+    normal->setName(QObject::tr("normal fit: Fm %1 N, σ %2 N")
+                        .arg(localNumber(s.mean, 1))
+                        .arg(localNumber(s.sigma, 1)));
     vline(p, s.mean, QColor(44, 160, 44), Qt::SolidLine);
     vline(p, s.statMax, QColor(255, 127, 14), Qt::DashLine);
     vline(p, s.statMin, QColor(255, 127, 14), Qt::DashLine);
@@ -229,9 +234,9 @@ void distribution(QCustomPlot& p, const SimulationCase& c, const dynamics::Simul
     label->position->setType(QCPItemPosition::ptAxisRectRatio);
     label->position->setCoords(0.02, 0.04);
     label->setText(QObject::tr("Fm − 3σ = %1 N   Fm = %2 N   Fm + 3σ = %3 N")
-                       .arg(s.statMin, 0, 'f', 1)
-                       .arg(s.mean, 0, 'f', 1)
-                       .arg(s.statMax, 0, 'f', 1));
+                       .arg(localNumber(s.statMin, 1))
+                       .arg(localNumber(s.mean, 1))
+                       .arg(localNumber(s.statMax, 1)));
     label->setFont(QFont("DejaVu Sans", 8));
     p.rescaleAxes();
     p.xAxis->setRange(a, b);
@@ -284,9 +289,31 @@ double runningUplift(const dynamics::SimulationResult& r, std::size_t k, double 
     return uplift;
 }
 
-void positionTime(QCustomPlot& p, const SimulationCase&, const dynamics::SimulationResult& r) {
+// `text` with line breaks at spaces so that no line is longer than `width` characters (a
+// QCPTextElement asks for the width of its longest line).
+QString brokenIntoLines(const QString& text, int width) {
+    QStringList lines{QString()};
+    for (const QString& word : text.split(' ', Qt::SkipEmptyParts)) {
+        if (!lines.back().isEmpty() && lines.back().size() + 1 + word.size() > width)
+            lines << QString();
+        lines.back() += (lines.back().isEmpty() ? "" : " ") + word;
+    }
+    return lines.join('\n');
+}
+
+void positionTime(QCustomPlot& p, const SimulationCase& c, const dynamics::SimulationResult& r) {
     style(p, QObject::tr("Position / time"), QObject::tr("time [s]"),
           QObject::tr("height above the datum [mm]"));
+    // The datum of the pantograph's heights (core/dynamics/system.cpp, m_datum): the designed
+    // contact-wire height at the first support of the first catenary, where its springs are
+    // unstressed; the support traces are uplifts above their own static height.
+    auto* datum =
+        new QCPTextElement(&p, brokenIntoLines(datumExplanation(c), 110), QFont("DejaVu Sans", 8));
+    datum->setTextColor(QColor(70, 70, 70));
+    p.plotLayout()->insertRow(1);
+    p.plotLayout()->addElement(1, 0, datum);
+    p.plotLayout()->setRowStretchFactor(1, 0.001);
+    p.yAxis->setLabel(QObject::tr("height above the datum / uplift [mm]"));
     std::vector<double> t;
     for (int k : r.outputIndex)
         t.push_back(r.time[k]);
@@ -325,7 +352,8 @@ void positionTime(QCustomPlot& p, const SimulationCase&, const dynamics::Simulat
         auto* g = p.addGraph();
         addDecimated(g, t, y);
         g->setPen(QPen(kSupportColours[shown % 3], 1.4, kSupportStyles[shown % 3]));
-        g->setName(QObject::tr("contact wire at support x = %1 m").arg(r.supportX[s]));
+        g->setName(
+            QObject::tr("contact-wire uplift at support x = %1 m").arg(localNumber(r.supportX[s])));
         ++shown;
         s += 2;  // every third support, to keep the legend short
     }
@@ -334,7 +362,7 @@ void positionTime(QCustomPlot& p, const SimulationCase&, const dynamics::Simulat
     if (r.snapshots.empty() || r.grids.empty())
         return;
     auto* rect = new QCPAxisRect(&p);
-    p.plotLayout()->addElement(3, 0, rect);
+    p.plotLayout()->addElement(4, 0, rect);
     rect->axis(QCPAxis::atBottom)->setLabel(QObject::tr("position along the line [m]"));
     rect->axis(QCPAxis::atLeft)->setLabel(QObject::tr("time [s]"));
     double x0 = 1e300, x1 = -1e300;
@@ -350,7 +378,7 @@ void positionTime(QCustomPlot& p, const SimulationCase&, const dynamics::Simulat
         for (int ix = 0; ix < nx; ++ix)
             map->data()->setCell(ix, k, 1e3 * runningUplift(r, k, x0 + (x1 - x0) * ix / (nx - 1)));
     auto* scale = new QCPColorScale(&p);
-    p.plotLayout()->addElement(3, 1, scale);
+    p.plotLayout()->addElement(4, 1, scale);
     scale->setLabel(QObject::tr("uplift [mm]"));
     map->setColorScale(scale);
     map->setGradient(QCPColorGradient::gpJet);
@@ -386,6 +414,18 @@ QString diagramTitle(Diagram d) {
             return QObject::tr("Position / time");
     }
     return {};
+}
+
+QString datumExplanation(const SimulationCase& c) {
+    const double datum = c.catenaries.empty() || c.catenaries.front().spans.empty()
+                             ? 0.0
+                             : c.catenaries.front().support(0).contactHeight;
+    return QObject::tr(
+               "Datum: the designed contact-wire height at the first support, %1 m as "
+               "entered for the supports (normally above the top of the rails); 0 mm is "
+               "the pantograph head at that height. The support traces are the contact "
+               "wire's uplift above its own static height.")
+        .arg(localNumber(datum, 2));
 }
 
 QString diagramFileStem(Diagram d) {
@@ -448,6 +488,34 @@ void drawDiagram(QCustomPlot& plot, Diagram d, const SimulationCase& c,
     plot.replot();
 }
 
+QString notRunText() {
+    return QObject::tr(
+        "Not run yet.\nPress Run (F5), under the case, to compute it:\nits "
+        "results appear here.");
+}
+
+void drawNotRun(QCustomPlot& plot, Diagram d) {
+    resetLayout(plot);
+    style(plot, diagramTitle(d), QString(), QString());
+    plot.legend->setVisible(false);
+    for (QCPAxis* a : plot.axisRect()->axes())
+        a->setVisible(false);
+    auto* text = new QCPItemText(&plot);
+    text->setObjectName("notRun");
+    // In the middle of the widget, whatever its layout has made of the (empty) axis rect.
+    text->setClipToAxisRect(false);
+    text->position->setType(QCPItemPosition::ptViewportRatio);
+    text->position->setCoords(0.5, 0.45);
+    text->setTextAlignment(Qt::AlignCenter);
+    text->setPositionAlignment(Qt::AlignCenter);
+    text->setFont(QFont("DejaVu Sans", 12));
+    text->setColor(QColor(90, 90, 90));
+    text->setText(notRunText());
+    if (PlotInteraction* interaction = PlotInteraction::of(&plot))
+        interaction->setHome();
+    plot.replot();
+}
+
 QStringList exportDiagrams(const SimulationCase& c, const dynamics::SimulationResult& r,
                            const QString& dir, int width, int height, QString* error) {
     QStringList files;
@@ -481,14 +549,15 @@ void drawMeasuredEfforts(QCustomPlot& p, const SimulationCase& c,
         samplesOnLine(c, r.pantographs[0].position, r.pantographs[0].totalFiltered, xs, ys);
         addDecimated(f, xs, ys);
         f->setPen(QPen(colour(0), 1.4));
-        f->setName(QObject::tr("simulated, pantograph 1, 0–%1 Hz").arg(c.evaluation.filterCutoff));
+        f->setName(QObject::tr("simulated, pantograph 1, 0–%1 Hz")
+                       .arg(localNumber(c.evaluation.filterCutoff)));
     }
     // The measured record on top, in black (ui/results/measurement_overlay.hpp).
     auto* m = p.addGraph();
     samplesOnLine(c, measuredPosition, measuredFiltered, xs, ys);
     addDecimated(m, xs, ys);
     m->setPen(QPen(QColor(0, 0, 0), 1.2));  // black, as the results window draws a record
-    m->setName(QObject::tr("measured, 0–%1 Hz").arg(c.evaluation.filterCutoff));
+    m->setName(QObject::tr("measured, 0–%1 Hz").arg(localNumber(c.evaluation.filterCutoff)));
     markLine(p, c);
     hline(p, 0.0, Qt::black, Qt::SolidLine);
     p.rescaleAxes();

@@ -25,6 +25,18 @@ QString diagramTitle(Diagram d);
 QString diagramFileStem(
     Diagram d);  // efforts, elevation, distribution, effort_elevation, position_time
 
+// What the heights of the position / time diagram are measured from, in one sentence with the
+// case's figure: the datum is the designed contact-wire height at the first support of the
+// first catenary (core/dynamics/system.cpp), in the heights the case's supports are entered in
+// (the top of the rails); the support traces are uplifts above their own static height.
+QString datumExplanation(const SimulationCase& c);
+
+// Before the first run: the diagram's title and, in the middle of the plot, "Not run yet —
+// press Run (F5) …" (no axes: nothing is plotted). drawDiagram() replaces it.
+void drawNotRun(QCustomPlot& plot, Diagram d);
+// That sentence, also shown on the results' other pages before a run.
+QString notRunText();
+
 // Fills `plot` (cleared first) with the diagram. The plot keeps no reference to the result.
 void drawDiagram(QCustomPlot& plot, Diagram d, const SimulationCase& c,
                  const dynamics::SimulationResult& r);

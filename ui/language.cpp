@@ -19,6 +19,20 @@ QLocale interfaceLocale() {
     return current ? QLocale(QLocale::Spanish, QLocale::Spain) : QLocale();
 }
 
+QLocale numberLocale() {
+    QLocale l = current ? QLocale(QLocale::Spanish, QLocale::Spain) : QLocale::c();
+    l.setNumberOptions(QLocale::OmitGroupSeparator);
+    return l;
+}
+
+QString localNumber(double v, int digits, char format) {
+    return numberLocale().toString(v, format, digits);
+}
+
+QString localNumber(double v) {
+    return numberLocale().toString(v, 'g', QLocale::FloatingPointShortest);
+}
+
 bool installLanguage(QCoreApplication& app, const QString& code) {
     if (current) {
         QCoreApplication::removeTranslator(current);

@@ -21,6 +21,7 @@
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSortFilterProxyModel>
 #include <QSqlError>
@@ -47,11 +48,13 @@
 #include "model/reference_cases.hpp"
 #include "ui/catalogue_report_pdf.hpp"
 #include "ui/editor/case_editor.hpp"
+#include "ui/export/export_file_name.hpp"
 #include "ui/export/report_pdf.hpp"
 #include "ui/export/title_block_dialog.hpp"
 #include "ui/help/help_window.hpp"
 #include "ui/language.hpp"
 #include "ui/linkage_dialog.hpp"
+#include "ui/open_case_dialog.hpp"
 #include "ui/results_window.hpp"
 #include "ui/run_controller.hpp"
 #include "ui/settings/run_limits_settings.hpp"
@@ -98,14 +101,22 @@ MainWindow::MainWindow(const QString& cataloguePath, QWidget* parent) : QMainWin
     m_runner = new RunController(this);
     auto* central = new QWidget(this);
     auto* layout = new QVBoxLayout(central);
-    m_editor = new CaseEditor(central);
+    // The editor scrolls when the window is narrower than its pages (the Line page's span
+    // table beside the dropper editor): its width never makes the window grow past the screen.
+    m_editorScroll = new QScrollArea(central);
+    m_editorScroll->setObjectName("editorScroll");
+    m_editorScroll->setWidgetResizable(true);
+    m_editorScroll->setFrameShape(QFrame::NoFrame);
+    m_editor = new CaseEditor;
     m_editor->setCatalogue(m_catalogue.get());
-    layout->addWidget(m_editor, 1);
+    m_editorScroll->setWidget(m_editor);
+    layout->addWidget(m_editorScroll, 1);
     auto* row = new QHBoxLayout;
-    m_run = new QPushButton(tr("Run"));
+    m_run = new QPushButton;
     m_run->setObjectName("runButton");
-    m_cancel = new QPushButton(tr("Cancel"));
+    m_cancel = new QPushButton;
     m_cancel->setObjectName("cancelButton");
+    labelRunRow();
     m_cancel->setEnabled(false);
     m_progress = new QProgressBar;
     m_progress->setObjectName("runProgress");
@@ -141,15 +152,15 @@ MainWindow::MainWindow(const QString& cataloguePath, QWidget* parent) : QMainWin
     connect(m_runner, &RunController::progress, this, [this](double f, double x, double left) {
         m_progress->setValue(static_cast<int>(1000 * f));
         m_progress->setFormat(tr("x = %1 m — %2 % — about %3 s left")
-                                  .arg(x, 0, 'f', 1)
-                                  .arg(100 * f, 0, 'f', 0)
-                                  .arg(left, 0, 'f', 0));
+                                  .arg(localNumber(x, 1))
+                                  .arg(localNumber(100 * f, 0))
+                                  .arg(localNumber(left, 0)));
     });
     connect(m_runner, &RunController::finished, this,
             [this](std::shared_ptr<const dynamics::SimulationResult> r) {
                 setRunning(false);
                 m_progress->setValue(1000);
-                m_progress->setFormat(tr("done in %1 s").arg(r->wallSeconds, 0, 'f', 2));
+                m_progress->setFormat(tr("done in %1 s").arg(localNumber(r->wallSeconds, 2)));
                 // The inputs the run was computed from (the editor was read-only meanwhile).
                 const SimulationCase& c = m_runCase;
                 QString error;
@@ -162,14 +173,15 @@ MainWindow::MainWindow(const QString& cataloguePath, QWidget* parent) : QMainWin
                 m_lastResult = r;
                 m_lastResultCase = c.name;
                 m_lastResultInputs = c;
+                updateExports();
                 m_results->setRun(c, r);
                 m_overlaid = previous;
                 if (previous)
-                    m_results->overlay(previous, tr("previous result of this case"));
+                    m_results->overlayPrevious(previous);
                 showResults();
                 say(tr("Run finished: Fm %1 N, σ %2 N.")
-                        .arg(r->pantographs[0].totalStats.mean, 0, 'f', 1)
-                        .arg(r->pantographs[0].totalStats.sigma, 0, 'f', 1));
+                        .arg(localNumber(r->pantographs[0].totalStats.mean, 1))
+                        .arg(localNumber(r->pantographs[0].totalStats.sigma, 1)));
                 emit runFinished(true);
             });
     connect(m_runner, &RunController::cancelled, this, [this] {
@@ -194,6 +206,18 @@ MainWindow::MainWindow(const QString& cataloguePath, QWidget* parent) : QMainWin
             openCase("en50318-2002-250");
     }
     setModified(false);
+}
+
+void MainWindow::labelRunRow() {
+    m_run->setText(tr("Run"));
+    m_run->setShortcut(QKeySequence(Qt::Key_F5));  // after setText, which sets the mnemonic
+    m_run->setToolTip(
+        tr("Checks the case and computes it in the background (F5); the results "
+           "appear beside the case and are stored with it."));
+    m_cancel->setText(tr("Cancel"));
+    m_cancel->setToolTip(
+        tr("Stops the run going on; the case and the catalogue stay as they "
+           "were."));
 }
 
 MainWindow::~MainWindow() {
@@ -237,12 +261,14 @@ void MainWindow::buildMenus() {
     file->addSeparator();
     file->addAction(tr("&Import case…"), this, &MainWindow::importCase);
     file->addAction(tr("&Export case…"), this, &MainWindow::exportCase);
-    file->addAction(tr("Export &report…"), this, &MainWindow::exportReport);
+    file->setToolTipsVisible(true);  // why an export is off
+    m_reportAction = file->addAction(tr("Export &report…"), this, &MainWindow::exportReport);
     file->addAction(tr("Report &details…"), this, [this] {
         TitleBlockDialog d(this);
         d.exec();
     });
-    file->addAction(tr("Export &video…"), this, &MainWindow::exportVideo);
+    m_videoAction = file->addAction(tr("Export &video…"), this, &MainWindow::exportVideo);
+    updateExports();
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -370,6 +396,7 @@ bool MainWindow::openCase(const QString& name) {
         m_results->setRun(stored->simulationCase, stored->result, stored->info.createdAt);
         showResults();
     }
+    updateExports();
     // A stored summary may lack pantographs (written by hand or by another program).
     const auto last = m_catalogue->lastResult(name, &e2);
     const QJsonArray pantographs = last ? (*last)["pantographs"].toArray() : QJsonArray();
@@ -378,7 +405,7 @@ bool MainWindow::openCase(const QString& name) {
     if (!metrics.isEmpty())
         say(tr("Opened %1; last result: Fm %2 N.")
                 .arg(name)
-                .arg(metrics.first().toObject()["value"].toDouble(), 0, 'f', 1));
+                .arg(localNumber(metrics.first().toObject()["value"].toDouble(), 1)));
     else
         say(tr("Opened %1.").arg(name));
     return true;
@@ -438,6 +465,7 @@ void MainWindow::newCase() {
     setModified(true);
     m_lastResult = nullptr;  // the previous case's result is not the new case's
     m_lastResultCase.clear();
+    updateExports();
 }
 
 void MainWindow::runCase() {
@@ -460,7 +488,7 @@ void MainWindow::runCase() {
                "unknowns, about %5 of memory and %6 of output files.")
                 .arg(lines.join("\n"))
                 .arg(e.steps, 0, e.steps < 1e9 ? 'f' : 'g', e.steps < 1e9 ? 0 : 3)
-                .arg(e.timeStep * 1e3, 0, 'g', 3)
+                .arg(localNumber(e.timeStep * 1e3, 3, 'g'))
                 .arg(e.dofs, 0, e.dofs < 1e9 ? 'f' : 'g', e.dofs < 1e9 ? 0 : 3)
                 .arg(QString::fromStdString(dynamics::formatBytes(e.memoryBytes)),
                      QString::fromStdString(dynamics::formatBytes(e.outputBytes)));
@@ -501,51 +529,14 @@ bool MainWindow::isRunning() const {
 void MainWindow::showOpenDialog() {
     if (!m_catalogue || !confirmDiscard())
         return;
-    QDialog d(this);
-    d.setWindowTitle(tr("Open a case"));
-    d.resize(900, 500);
-    auto* v = new QVBoxLayout(&d);
-    auto* filter = new QLineEdit;
-    filter->setPlaceholderText(tr("Filter by name or description…"));
-    v->addWidget(filter);
-    auto* model = new QStandardItemModel(&d);
-    model->setHorizontalHeaderLabels(
-        {tr("name"), tr("description"), tr("modified"), tr("last result")});
-    QString error;
-    if (const auto rows = m_catalogue->list("cases", &error))
-        for (const auto& r : *rows)
-            model->appendRow({new QStandardItem(r["name"].toString()),
-                              new QStandardItem(r["description"].toString()),
-                              new QStandardItem(r["modified_at"].toString()),
-                              new QStandardItem(r["last_result"].toString())});
-    auto* proxy = new QSortFilterProxyModel(&d);
-    proxy->setSourceModel(model);
-    proxy->setFilterKeyColumn(-1);
-    proxy->setFilterCaseSensitivity(Qt::CaseInsensitive);
-    auto* view = new QTableView;
-    view->setModel(proxy);
-    view->setSelectionBehavior(QAbstractItemView::SelectRows);
-    view->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
-    v->addWidget(view);
-    connect(filter, &QLineEdit::textChanged, proxy, &QSortFilterProxyModel::setFilterFixedString);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Open | QDialogButtonBox::Cancel);
-    auto* duplicate =
-        buttons->addButton(tr("Duplicate as a variant"), QDialogButtonBox::ActionRole);
-    v->addWidget(buttons);
-    auto selected = [&] {
-        return proxy->data(proxy->index(view->currentIndex().row(), 0)).toString();
-    };
-    connect(buttons, &QDialogButtonBox::accepted, &d, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
-    connect(view, &QTableView::doubleClicked, &d, &QDialog::accept);
-    connect(duplicate, &QPushButton::clicked, &d, [&] {
-        if (!openCase(selected()))
-            return;
-        d.reject();
-        saveCaseAs();
-    });
-    if (d.exec() == QDialog::Accepted && !selected().isEmpty())
-        openCase(selected());
+    OpenCaseDialog d(*m_catalogue, this);
+    const int chosen = d.exec();
+    const QString name = d.selectedName();
+    if (chosen == QDialog::Rejected || name.isEmpty())
+        return;
+    if (!openCase(name) || chosen != OpenCaseDialog::kDuplicate)
+        return;
+    saveCaseAs();
 }
 
 void MainWindow::showCatalogueTable(const QString& table) {
@@ -609,12 +600,31 @@ void MainWindow::exportReport() {
         writeLastRunReport({}, &message);
         return say(message, true);
     }
-    const QString path = safeSaveFileName(this, tr("Export report"), "report.pdf");
+    const QString path = safeSaveFileName(
+        this, tr("Export report"),
+        proposedExportPath(QString::fromStdString(m_lastResultInputs.name),
+                           msToKmh(m_lastResultInputs.operation.speed), tr("report"), "pdf"),
+        tr("PDF files (*.pdf)"));
     if (path.isEmpty())
         return;
+    rememberExportFolder(path);
     const bool ok = writeLastRunReport(path, &message);
     // In red when the note does not describe the case as it is now.
     say(message, !ok || caseChangedSinceLastRun());
+}
+
+void MainWindow::updateExports() {
+    if (!m_reportAction)
+        return;
+    const bool result = m_lastResult != nullptr;
+    m_reportAction->setEnabled(result);
+    m_videoAction->setEnabled(result);
+    m_reportAction->setToolTip(result ? tr("Writes the calculation note (PDF) of the last run.")
+                                      : tr("Run the case first (Run, F5): the report describes "
+                                           "a result."));
+    m_videoAction->setToolTip(result ? tr("Writes the animation of the last run as an MP4 video.")
+                                     : tr("Run the case first (Run, F5): the video shows a "
+                                          "result."));
 }
 
 bool MainWindow::caseChangedSinceLastRun() const {
@@ -624,9 +634,14 @@ bool MainWindow::caseChangedSinceLastRun() const {
 void MainWindow::exportVideo() {
     if (!m_lastResult)
         return say(tr("Run the case first: the video shows a result."), true);
-    const QString path = safeSaveFileName(this, tr("Export video"), "animation.mp4");
+    const QString path = safeSaveFileName(
+        this, tr("Export video"),
+        proposedExportPath(QString::fromStdString(m_lastResultInputs.name),
+                           msToKmh(m_lastResultInputs.operation.speed), tr("animation"), "mp4"),
+        tr("MP4 videos (*.mp4)"));
     if (path.isEmpty())
         return;
+    rememberExportFolder(path);
     QProgressDialog progress(tr("Encoding the video…"), tr("Cancel"), 0, 1000, this);
     progress.setWindowModality(Qt::WindowModal);
     QString error;

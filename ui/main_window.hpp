@@ -20,6 +20,7 @@ class QUndoStack;
 class QMenu;
 class QDialog;
 class QDockWidget;
+class QScrollArea;
 
 namespace catenaria::ui {
 
@@ -87,6 +88,8 @@ class MainWindow : public QMainWindow {
     // The editor's case differs from the inputs the newest result was computed from.
     bool caseChangedSinceLastRun() const;
     void exportVideo();
+    // Export report / video: on with a result of the open case only, the tooltip saying why not.
+    void updateExports();
     void checkDatabase();
     void backupDatabase();
     void compactDatabase();
@@ -99,9 +102,12 @@ class MainWindow : public QMainWindow {
     bool confirmDiscard();
     void say(const QString& message, bool error = false);
     void setRunning(bool running);
+    // The words, shortcut (F5) and tooltips of the Run and Cancel buttons.
+    void labelRunRow();
 
     std::unique_ptr<db::Catalogue> m_catalogue;
     CaseEditor* m_editor = nullptr;
+    QScrollArea* m_editorScroll = nullptr;  // holds the editor
     ResultsWindow* m_results = nullptr;
     QDockWidget* m_resultsDock = nullptr;
     HelpWindow* m_help = nullptr;
@@ -111,6 +117,7 @@ class MainWindow : public QMainWindow {
     QPushButton *m_run = nullptr, *m_cancel = nullptr;
     QMenu* m_recent = nullptr;
     QAction *m_undoAction = nullptr, *m_redoAction = nullptr;
+    QAction *m_reportAction = nullptr, *m_videoAction = nullptr;
     bool m_modified = false;
     SimulationCase m_runCase;  // the inputs of the run going on (stored with its result)
     QString m_lastMessage;

@@ -18,6 +18,7 @@
 #include <QMenuBar>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QTabWidget>
 #include <QTimer>
 #include <QToolBar>
@@ -59,11 +60,11 @@ void MainWindow::rebuildForLanguage() {
     // The editor: the same case (unsaved edits included) on the same page.
     CaseEditor* old = m_editor;
     const int page = old->tabs() ? old->tabs()->currentIndex() : 0;
-    auto* editor = new CaseEditor(old->parentWidget());
+    auto* editor = new CaseEditor;
     editor->setCatalogue(m_catalogue.get());
     editor->setCase(old->currentCase());
-    if (QLayoutItem* replaced = old->parentWidget()->layout()->replaceWidget(old, editor))
-        delete replaced;
+    m_editorScroll->takeWidget();  // `old`, deleted below
+    m_editorScroll->setWidget(editor);
     m_editor = editor;
     connectEditor();  // adds the pages the window owns (Study)
     if (editor->tabs() && page >= 0 && page < editor->tabs()->count())
@@ -81,7 +82,7 @@ void MainWindow::rebuildForLanguage() {
     if (before->result()) {
         results->setRun(before->runCase(), before->result(), before->computedAt());
         if (m_overlaid)
-            results->overlay(m_overlaid, tr("previous result of this case"));
+            results->overlayPrevious(m_overlaid);
     }
     const std::vector<ComparedRun> compared = before->comparedRuns();
     results->setComparedRuns(compared);
@@ -114,8 +115,7 @@ void MainWindow::rebuildForLanguage() {
     m_redoAction->setEnabled(!isRunning() && m_undo->canRedo());
 
     // The run row and the window title.
-    m_run->setText(tr("Run"));
-    m_cancel->setText(tr("Cancel"));
+    labelRunRow();
     if (!isRunning()) {
         m_progress->setValue(0);
         m_progress->setFormat(tr("ready"));

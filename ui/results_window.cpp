@@ -21,6 +21,7 @@
 
 #include "post/statistics.hpp"
 #include "ui/diagrams.hpp"
+#include "ui/export/export_file_name.hpp"
 #include "ui/language.hpp"
 #include "ui/plots/plot_interaction.hpp"
 #include "ui/results/comparison_table.hpp"
@@ -30,7 +31,7 @@
 namespace catenaria::ui {
 
 AnimationView::AnimationView(QWidget* parent) : QWidget(parent) {
-    setMinimumSize(640, 360);
+    setMinimumSize(400, 240);  // drawn to any size; small enough for a laptop's results dock
 }
 
 void AnimationView::setRun(const SimulationCase* c, const dynamics::SimulationResult* r) {
@@ -58,8 +59,9 @@ void AnimationView::paintEvent(QPaintEvent*) {
     QPainter p(this);
     if (!m_case || !m_result || m_result->snapshots.empty()) {
         p.fillRect(rect(), Qt::white);
-        p.drawText(rect(), Qt::AlignCenter,
-                   tr("No wire snapshots in this result (snapshot rate 0)."));
+        p.drawText(
+            rect(), Qt::AlignCenter,
+            m_result ? tr("No wire snapshots in this result (snapshot rate 0).") : notRunText());
         return;
     }
     drawAnimationFrame(p, size(), *m_case, *m_result, static_cast<std::size_t>(m_frame), m_options);
@@ -73,6 +75,9 @@ ResultsWindow::ResultsWindow(QWidget* parent) : QWidget(parent) {
     m_tabs->setObjectName("resultTabs");
     for (int i = 0; i < 5; ++i) {
         m_plots[i] = new QCustomPlot;
+        // A diagram fits the space it is given: a long legend or title never asks the window
+        // to grow past the screen (QCustomPlot's own minimum is that of its widest element).
+        m_plots[i]->setMinimumSize(360, 260);
         m_plots[i]->setObjectName(QString("diagram_%1").arg(diagramFileStem(kAllDiagrams[i])));
         m_tabs->addTab(m_plots[i], diagramTitle(kAllDiagrams[i]));
         PlotInteraction::attach(m_plots[i]);
@@ -103,12 +108,12 @@ ResultsWindow::ResultsWindow(QWidget* parent) : QWidget(parent) {
         {tr("quantity"), tr("pantograph"), tr("value"), tr("note")});
     m_reported->verticalHeader()->hide();
     sv->addWidget(m_reported, 2);
-    // One line per row, all rows alike; a cut criterion is whole in its tooltip.
+    // Every criterion and note readable whole in a results dock of a 1600 px screen: the long
+    // columns wrap, each row as high as its text (the tooltip still holds the whole text).
     for (QTableWidget* t : {m_stats, m_reported}) {
-        t->setWordWrap(false);
+        t->setWordWrap(true);
         t->setTextElideMode(Qt::ElideRight);
-        t->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-        t->verticalHeader()->setDefaultSectionSize(t->fontMetrics().height() + 10);
+        t->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     }
     m_tabs->addTab(statsPage, tr("Statistics"));
     auto* anim = new QWidget;
@@ -157,25 +162,28 @@ ResultsWindow::ResultsWindow(QWidget* parent) : QWidget(parent) {
     body->addWidget(inputsBox);
     layout->addLayout(body);
     auto* row = new QHBoxLayout;
-    QList<QPushButton*> exports;
     for (const QString& f : {QString("PNG"), QString("PDF"), QString("CSV")}) {
         auto* b = new QPushButton(tr("Export %1…").arg(f));
         b->setObjectName("export" + f);
-        exports << b;
-        b->setToolTip(f == "CSV" ? tr("Writes the samples the diagram on screen shows (visible "
-                                      "ranges and series) as CSV: series, x, y.")
-                                 : tr("Writes the diagram on screen as %1, as shown.").arg(f));
+        m_exports << b;
+        // The tooltip of an enabled button; updateExports() says why one is off.
+        b->setProperty("enabledTip",
+                       f == "CSV" ? tr("Writes the samples the diagram on screen shows (visible "
+                                       "ranges and series) as CSV: series, x, y.")
+                                  : tr("Writes the diagram on screen as %1, as shown.").arg(f));
         connect(b, &QPushButton::clicked, this, [this, f] { exportCurrent(f); });
         row->addWidget(b);
     }
     row->addStretch();
     buildMeasurementControls(statsPage, row);
     layout->addLayout(row);
-    // The exports write a diagram: off on the statistics, animation and comparison pages.
-    connect(m_tabs, &QTabWidget::currentChanged, this, [exports](int page) {
-        for (QPushButton* b : exports)
-            b->setEnabled(page >= 0 && page < 5);
-    });
+    connect(m_tabs, &QTabWidget::currentChanged, this, &ResultsWindow::updateExports);
+    // Before the first run: every page says so, nothing can be exported.
+    for (int i = 0; i < 5; ++i)
+        drawNotRun(*m_plots[i], kAllDiagrams[i]);
+    m_verdictSummary->setText(notRunText());
+    m_inputs->setText(tr("Not run yet."));
+    updateExports();
     m_timer = new QTimer(this);
     m_timer->setInterval(40);
     connect(m_timer, &QTimer::timeout, this, [this] {
@@ -194,11 +202,30 @@ ResultsWindow::ResultsWindow(QWidget* parent) : QWidget(parent) {
             [this](double v) { m_animation->setExaggeration(v); });
 }
 
+void ResultsWindow::updateExports() {
+    const int page = m_tabs->currentIndex();
+    const bool diagram = page >= 0 && page < 5;
+    for (QPushButton* b : m_exports) {
+        b->setEnabled(m_result && diagram);
+        b->setToolTip(!m_result  ? tr("Nothing to export yet: run the case first (Run, F5).")
+                      : !diagram ? tr("Exports the diagram shown: choose one of the five diagram "
+                                      "pages.")
+                                 : b->property("enabledTip").toString());
+    }
+    if (auto* compare = findChild<QPushButton*>("compareMeasurement")) {
+        compare->setEnabled(m_result != nullptr);
+        compare->setToolTip(m_result ? compare->property("enabledTip").toString()
+                                     : tr("Run the case first (Run, F5): a measured record is "
+                                          "compared with a run."));
+    }
+}
+
 void ResultsWindow::setRun(const SimulationCase& c,
                            std::shared_ptr<const dynamics::SimulationResult> r,
                            const QDateTime& computedAt) {
     m_case = c;
     m_result = std::move(r);
+    m_previous = nullptr;  // overlayPrevious() after this call sets it for this run
     m_computedAt = computedAt;
     fillInputs();
     setWindowTitle(tr("Results — %1").arg(QString::fromStdString(c.name)));
@@ -217,19 +244,25 @@ void ResultsWindow::setRun(const SimulationCase& c,
     m_animation->setRun(&m_case, m_result.get());
     m_scrub->setRange(0, std::max(0, m_animation->frameCount() - 1));
     m_scrub->setValue(0);
+    updateExports();
 }
 
-void ResultsWindow::overlay(std::shared_ptr<const dynamics::SimulationResult> other,
-                            const QString& label) {
-    if (!other || other->pantographs.empty())
+void ResultsWindow::overlayPrevious(std::shared_ptr<const dynamics::SimulationResult> previous) {
+    m_previous = std::move(previous);
+    if (m_result)
+        drawAll();
+}
+
+void ResultsWindow::drawPrevious() {
+    if (!m_previous || m_previous->pantographs.empty())
         return;
     QCustomPlot* p = m_plots[0];
     auto* g = p->addGraph();
-    const auto& ps = other->pantographs.front();
+    const auto& ps = m_previous->pantographs.front();
     g->setData(QVector<double>(ps.position.begin(), ps.position.end()),
                QVector<double>(ps.totalFiltered.begin(), ps.totalFiltered.end()), true);
     g->setPen(QPen(QColor(214, 39, 40), 1.4, Qt::DashLine));
-    g->setName(label);
+    g->setName(tr("previous result of this case"));
     p->replot();
 }
 
@@ -279,9 +312,16 @@ void ResultsWindow::fillStatistics() {
         m_reported->setItem(row, 2, value);
         m_reported->setItem(row, 3, note);
     }
+    // The short columns as wide as their contents, the quantity's name wrapped beyond 200 px,
+    // the criterion (or note) taking the rest.
     for (QTableWidget* t : {m_stats, m_reported}) {
-        t->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-        t->horizontalHeader()->setSectionResizeMode(3, QHeaderView::Stretch);
+        QHeaderView* h = t->horizontalHeader();
+        h->setSectionResizeMode(QHeaderView::ResizeToContents);
+        h->setSectionResizeMode(0, QHeaderView::Interactive);
+        t->resizeColumnToContents(0);
+        h->resizeSection(0, std::min(h->sectionSize(0), 200));
+        h->setSectionResizeMode(3, QHeaderView::Stretch);
+        t->resizeRowsToContents();
     }
     m_reportedTitle->setVisible(!m_verdict.reported.empty());
     m_reported->setVisible(!m_verdict.reported.empty());
@@ -310,33 +350,33 @@ void ResultsWindow::fillInputs() {
         html += "<br>" + tr("%1: %2 spans, %3 m; contact wire %4 kN, messenger %5 kN")
                              .arg(esc(cat.name))
                              .arg(cat.spans.size())
-                             .arg(cat.length(), 0, 'f', 1)
-                             .arg(cat.contactWire.tension / 1e3, 0, 'f', 1)
-                             .arg(cat.messengerWire.tension / 1e3, 0, 'f', 1);
+                             .arg(localNumber(cat.length(), 1))
+                             .arg(localNumber(cat.contactWire.tension / 1e3, 1))
+                             .arg(localNumber(cat.messengerWire.tension / 1e3, 1));
     html += "<br><br><b>" + tr("Speed") + "</b><br>" +
-            tr("%1 km/h").arg(msToKmh(m_case.operation.speed), 0, 'f', 1) + "<br><br>";
+            tr("%1 km/h").arg(localNumber(msToKmh(m_case.operation.speed), 1)) + "<br><br>";
     html += "<b>" + tr("Pantographs") + "</b>";
     for (std::size_t i = 0; i < m_case.train.size(); ++i)
         html += "<br>" + (i == 0 ? tr("%1. %2 — leading, static force %3 N")
                                        .arg(i + 1)
                                        .arg(esc(m_case.train[i].type.name))
-                                       .arg(m_case.train[i].type.staticForce, 0, 'f', 0)
+                                       .arg(localNumber(m_case.train[i].type.staticForce, 0))
                                  : tr("%1. %2 — %3 m behind the first, static force %4 N")
                                        .arg(i + 1)
                                        .arg(esc(m_case.train[i].type.name))
-                                       .arg(m_case.train[i].offset, 0, 'f', 1)
-                                       .arg(m_case.train[i].type.staticForce, 0, 'f', 0));
+                                       .arg(localNumber(m_case.train[i].offset, 1))
+                                       .arg(localNumber(m_case.train[i].type.staticForce, 0)));
     html += "<br><br><b>" + tr("Run") + "</b><br>" +
             tr("from %1 m to %2 m, evaluation window %3–%4 m, filter 0–%5 Hz")
-                .arg(m_case.operation.startX, 0, 'f', 1)
-                .arg(m_case.operation.endX, 0, 'f', 1)
-                .arg(m_case.evaluation.windowStart, 0, 'f', 1)
-                .arg(m_case.evaluation.windowEnd, 0, 'f', 1)
-                .arg(m_case.evaluation.filterCutoff, 0, 'f', 0);
+                .arg(localNumber(m_case.operation.startX, 1))
+                .arg(localNumber(m_case.operation.endX, 1))
+                .arg(localNumber(m_case.evaluation.windowStart, 1))
+                .arg(localNumber(m_case.evaluation.windowEnd, 1))
+                .arg(localNumber(m_case.evaluation.filterCutoff, 0));
     if (m_result)
         html += "<br>" + tr("time step %1 ms, elements ≤ %2 m")
-                             .arg(m_result->timeStep * 1e3, 0, 'g', 3)
-                             .arg(m_case.solver.maxElementLength, 0, 'g', 3);
+                             .arg(localNumber(m_result->timeStep * 1e3, 3, 'g'))
+                             .arg(localNumber(m_case.solver.maxElementLength, 3, 'g'));
     m_inputs->setText(html);
 }
 
@@ -345,9 +385,13 @@ void ResultsWindow::exportCurrent(const QString& format) {
     if (i < 0 || i >= 5)
         return;
     const QString path = safeSaveFileName(
-        this, tr("Export diagram"), diagramFileStem(kAllDiagrams[i]) + "." + format.toLower());
+        this, tr("Export diagram"),
+        proposedExportPath(QString::fromStdString(m_case.name), msToKmh(m_case.operation.speed),
+                           diagramTitle(kAllDiagrams[i]), format.toLower()),
+        tr("%1 files (*.%2)").arg(format, format.toLower()));
     if (path.isEmpty())
         return;
+    rememberExportFolder(path);
     // Exactly what the plot shows: its current ranges and visible series.
     PlotInteraction* interaction = PlotInteraction::attach(m_plots[i]);
     QString error;

@@ -70,8 +70,11 @@ class ResultsWindow : public QWidget {
     // the case stored with it), computedAt when it was computed.
     void setRun(const SimulationCase& c, std::shared_ptr<const dynamics::SimulationResult> r,
                 const QDateTime& computedAt = QDateTime::currentDateTime());
-    // Overlays another result of the same case on the efforts diagram.
-    void overlay(std::shared_ptr<const dynamics::SimulationResult> other, const QString& label);
+    // Overlays the previous result of the same case on the efforts diagram, dashed red and named
+    // "previous result of this case"; it stays through redraws (a language change, compared
+    // runs ticked, a measured record) until the next setRun(). Null removes it.
+    void overlayPrevious(std::shared_ptr<const dynamics::SimulationResult> previous);
+    std::shared_ptr<const dynamics::SimulationResult> previous() const { return m_previous; }
     QTabWidget* tabs() const { return m_tabs; }
     // The shown result (null before the first) and when it was computed.
     std::shared_ptr<const dynamics::SimulationResult> result() const { return m_result; }
@@ -123,11 +126,15 @@ class ResultsWindow : public QWidget {
     void showMeasurement();
     void loadTickedRuns(const QList<qint64>& ids);
     void drawAll();
+    void drawPrevious();
     void fillStatistics();
     void fillInputs();
     void exportCurrent(const QString& format);
+    // The diagram exports: on a diagram page with a result only, the tooltip saying why not.
+    void updateExports();
     SimulationCase m_case;
     std::shared_ptr<const dynamics::SimulationResult> m_result;
+    std::shared_ptr<const dynamics::SimulationResult> m_previous;  // overlaid on the efforts
     QTabWidget* m_tabs = nullptr;
     QCustomPlot* m_plots[5] = {};
     QTableWidget* m_stats = nullptr;
@@ -150,6 +157,7 @@ class ResultsWindow : public QWidget {
     QLabel* m_measurementSummary = nullptr;
     QLabel* m_measurementTitle = nullptr;
     QPushButton* m_removeMeasurement = nullptr;
+    QList<QPushButton*> m_exports;
 };
 
 }  // namespace catenaria::ui

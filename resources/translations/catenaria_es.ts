@@ -1671,14 +1671,6 @@ previa [mm]</translation>
         <translation>Catenaria — interacción pantógrafo–catenaria</translation>
     </message>
     <message>
-        <source>Run</source>
-        <translation>Calcular</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Cancelar</translation>
-    </message>
-    <message>
         <source>ready</source>
         <translation>listo</translation>
     </message>
@@ -1693,10 +1685,6 @@ previa [mm]</translation>
     <message>
         <source>done in %1 s</source>
         <translation>hecho en %1 s</translation>
-    </message>
-    <message>
-        <source>previous result of this case</source>
-        <translation>resultado anterior de este caso</translation>
     </message>
     <message>
         <source>Run finished: Fm %1 N, σ %2 N.</source>
@@ -1717,6 +1705,22 @@ previa [mm]</translation>
     <message>
         <source>The run failed: %1</source>
         <translation>El cálculo falló: %1</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Calcular</translation>
+    </message>
+    <message>
+        <source>Checks the case and computes it in the background (F5); the results appear beside the case and are stored with it.</source>
+        <translation>Comprueba el caso y lo calcula en segundo plano (F5); los resultados aparecen junto al caso y se guardan con él.</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Stops the run going on; the case and the catalogue stay as they were.</source>
+        <translation>Detiene el cálculo en curso; el caso y el catálogo quedan como estaban.</translation>
     </message>
     <message>
         <source>Study</source>
@@ -1923,34 +1927,6 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>empezando…</translation>
     </message>
     <message>
-        <source>Open a case</source>
-        <translation>Abrir un caso</translation>
-    </message>
-    <message>
-        <source>Filter by name or description…</source>
-        <translation>Filtrar por nombre o descripción…</translation>
-    </message>
-    <message>
-        <source>name</source>
-        <translation>nombre</translation>
-    </message>
-    <message>
-        <source>description</source>
-        <translation>descripción</translation>
-    </message>
-    <message>
-        <source>modified</source>
-        <translation>modificado</translation>
-    </message>
-    <message>
-        <source>last result</source>
-        <translation>último resultado</translation>
-    </message>
-    <message>
-        <source>Duplicate as a variant</source>
-        <translation>Duplicar como variante</translation>
-    </message>
-    <message>
         <source>Import case</source>
         <translation>Importar caso</translation>
     </message>
@@ -1979,12 +1955,44 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>Exportar informe</translation>
     </message>
     <message>
+        <source>report</source>
+        <translation>informe</translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation>Archivos PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Writes the calculation note (PDF) of the last run.</source>
+        <translation>Escribe la nota de cálculo (PDF) del último cálculo.</translation>
+    </message>
+    <message>
+        <source>Run the case first (Run, F5): the report describes a result.</source>
+        <translation>Calcule primero el caso (Calcular, F5): el informe describe un resultado.</translation>
+    </message>
+    <message>
+        <source>Writes the animation of the last run as an MP4 video.</source>
+        <translation>Escribe la animación del último cálculo como vídeo MP4.</translation>
+    </message>
+    <message>
+        <source>Run the case first (Run, F5): the video shows a result.</source>
+        <translation>Calcule primero el caso (Calcular, F5): el vídeo muestra un resultado.</translation>
+    </message>
+    <message>
         <source>Run the case first: the video shows a result.</source>
         <translation>Calcule antes el caso: el vídeo muestra un resultado.</translation>
     </message>
     <message>
         <source>Export video</source>
         <translation>Exportar vídeo</translation>
+    </message>
+    <message>
+        <source>animation</source>
+        <translation>animación</translation>
+    </message>
+    <message>
+        <source>MP4 videos (*.mp4)</source>
+        <translation>Vídeos MP4 (*.mp4)</translation>
     </message>
     <message>
         <source>Encoding the video…</source>
@@ -2118,6 +2126,57 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
     <message>
         <source>DIFFERS</source>
         <translation>DIFIERE</translation>
+    </message>
+</context>
+<context>
+    <name>catenaria::ui::OpenCaseDialog</name>
+    <message>
+        <source>Open a case</source>
+        <translation>Abrir un caso</translation>
+    </message>
+    <message>
+        <source>Filter by name or description…</source>
+        <translation>Filtrar por nombre o descripción…</translation>
+    </message>
+    <message>
+        <source>Shows only the cases whose name or description contains this text (upper or lower case alike).</source>
+        <translation>Muestra solo los casos cuyo nombre o descripción contiene este texto (sin distinguir mayúsculas y minúsculas).</translation>
+    </message>
+    <message>
+        <source>Case</source>
+        <translation>Caso</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation>Descripción</translation>
+    </message>
+    <message>
+        <source>Speed [km/h]</source>
+        <translation>Velocidad [km/h]</translation>
+    </message>
+    <message>
+        <source>Modified</source>
+        <translation>Modificado</translation>
+    </message>
+    <message>
+        <source>Last run</source>
+        <translation>Último cálculo</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>nunca</translation>
+    </message>
+    <message>
+        <source>The cases of the catalogue; double-click one to open it. Hover over a row for its whole name and description.</source>
+        <translation>Los casos del catálogo; haga doble clic en uno para abrirlo. Pase el puntero sobre una fila para ver su nombre y su descripción completos.</translation>
+    </message>
+    <message>
+        <source>Duplicate as a variant</source>
+        <translation>Duplicar como variante</translation>
+    </message>
+    <message>
+        <source>Opens the selected case and saves it at once under a new name, for a variant to edit.</source>
+        <translation>Abre el caso seleccionado y lo guarda enseguida con otro nombre, como variante para editar.</translation>
     </message>
 </context>
 <context>
@@ -2527,6 +2586,10 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>altura sobre la referencia [mm]</translation>
     </message>
     <message>
+        <source>height above the datum / uplift [mm]</source>
+        <translation>altura sobre la referencia / elevación [mm]</translation>
+    </message>
+    <message>
         <source>pantograph %1 head</source>
         <translation>pantógrafo %1, cabeza</translation>
     </message>
@@ -2535,8 +2598,8 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>pantógrafo %1, masa %2</translation>
     </message>
     <message>
-        <source>contact wire at support x = %1 m</source>
-        <translation>hilo de contacto en el apoyo x = %1 m</translation>
+        <source>contact-wire uplift at support x = %1 m</source>
+        <translation>elevación del hilo de contacto en el apoyo x = %1 m</translation>
     </message>
     <message>
         <source>position along the line [m]</source>
@@ -2557,6 +2620,18 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
     <message>
         <source>Distribution of forces</source>
         <translation>Distribución de fuerzas</translation>
+    </message>
+    <message>
+        <source>Datum: the designed contact-wire height at the first support, %1 m as entered for the supports (normally above the top of the rails); 0 mm is the pantograph head at that height. The support traces are the contact wire&apos;s uplift above its own static height.</source>
+        <translation>Referencia: la altura de proyecto del hilo de contacto en el primer apoyo, %1 m tal como se ha introducido para los apoyos (normalmente sobre la cabeza del carril); 0 mm es el frotador del pantógrafo a esa altura. Las curvas de los apoyos son la elevación del hilo de contacto sobre su propia altura estática.</translation>
+    </message>
+    <message>
+        <source>Not run yet.
+Press Run (F5), under the case, to compute it:
+its results appear here.</source>
+        <translation>Aún sin calcular.
+Pulse Calcular (F5), bajo el caso, para calcularlo:
+sus resultados aparecerán aquí.</translation>
     </message>
     <message>
         <source>%1: the diagram cannot be written.</source>
@@ -4188,12 +4263,32 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>Escribe el diagrama de la pantalla como %1, tal como se ve.</translation>
     </message>
     <message>
+        <source>Not run yet.</source>
+        <translation>Aún sin calcular.</translation>
+    </message>
+    <message>
         <source>Pause</source>
         <translation>Pausa</translation>
     </message>
     <message>
+        <source>Nothing to export yet: run the case first (Run, F5).</source>
+        <translation>Aún no hay nada que exportar: calcule primero el caso (Calcular, F5).</translation>
+    </message>
+    <message>
+        <source>Exports the diagram shown: choose one of the five diagram pages.</source>
+        <translation>Exporta el diagrama mostrado: elija una de las cinco páginas de diagramas.</translation>
+    </message>
+    <message>
+        <source>Run the case first (Run, F5): a measured record is compared with a run.</source>
+        <translation>Calcule primero el caso (Calcular, F5): un registro medido se compara con un cálculo.</translation>
+    </message>
+    <message>
         <source>Results — %1</source>
         <translation>Resultados — %1</translation>
+    </message>
+    <message>
+        <source>previous result of this case</source>
+        <translation>resultado anterior de este caso</translation>
     </message>
     <message>
         <source>Case</source>
@@ -4250,6 +4345,10 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
     <message>
         <source>Export diagram</source>
         <translation>Exportar diagrama</translation>
+    </message>
+    <message>
+        <source>%1 files (*.%2)</source>
+        <translation>Archivos %1 (*.%2)</translation>
     </message>
     <message>
         <source>Export</source>

@@ -184,6 +184,26 @@ TEST_CASE("the calculation note in Spanish when the interface is", "[ui][report]
     const QString last = pageText(pdf, info.pages);
     CHECK(last.contains(QString("página %1 de %1").arg(info.pages)));
     CHECK(last.contains("Apéndice A"));
+    // Every number with a decimal comma, as Spanish writes it (a clause number such as TSI
+    // 4.2.12, a section number before its title, "2.1 Catenaria", and a figure's, "Figura
+    // 4.1", keep their points).
+    static const QRegularExpression pointDecimal(
+        R"((?<![\d.])(?<!Figura )\d+\.\d+(?![\d.])(?! [A-ZÁÉÍÓÚ][a-záéíóúñ]{2}))");
+    QStringList withPoint;
+    bool comma = false;
+    for (int page = 1; page <= info.pages; ++page) {
+        const QString text = pageText(pdf, page);
+        comma |= text.contains(QRegularExpression(R"(\d,\d)"));
+        for (auto it = pointDecimal.globalMatch(text); it.hasNext();)
+            withPoint << QString("page %1: …%2…")
+                             .arg(page)
+                             .arg(text.mid(
+                                 std::max<qsizetype>(0, it.peekNext().capturedStart() - 30), 60)),
+                it.next();
+    }
+    INFO("decimal points: " << withPoint.join("; ").toStdString());
+    CHECK(withPoint.isEmpty());
+    CHECK(comma);
 }
 
 TEST_CASE("Report details: entered once, kept in the settings, printed by the next note",

@@ -1,4 +1,5 @@
 #include "ui/export/report_inputs.hpp"
+#include "ui/language.hpp"
 
 #include <QObject>
 #include <set>
@@ -7,36 +8,38 @@ namespace catenaria::ui {
 namespace {
 
 QString n(double v, int digits) {
-    return QString::number(v, 'f', digits);
+    return localNumber(v, digits);
 }
 
 QString numbers(const std::vector<double>& v) {
     QStringList s;
     for (double x : v)
-        s << QString::number(x, 'g', 6);
+        s << localNumber(x, 6, 'g');
     return s.join(", ");
 }
 
 QString steadyArm(const SteadyArm& a) {
     if (a.mass <= 0 && a.stiffness <= 0)
         return QObject::tr("none");
-    return QObject::tr("%1 kg, %2 N/m").arg(a.mass).arg(a.stiffness);
+    return QObject::tr("%1 kg, %2 N/m").arg(localNumber(a.mass)).arg(localNumber(a.stiffness));
 }
 
 QString messengerSupport(const MessengerSupport& m) {
-    return m.fixed ? QObject::tr("fixed") : QObject::tr("spring %1 N/m").arg(m.stiffness);
+    return m.fixed ? QObject::tr("fixed")
+                   : QObject::tr("spring %1 N/m").arg(localNumber(m.stiffness));
 }
 
 QString dropperType(const DropperType& d) {
-    const QString k = d.stiffness > 0 ? QObject::tr("stiffness %1 N/m").arg(d.stiffness)
-                                      : QObject::tr("EA %1 N").arg(d.ea);
+    const QString k = d.stiffness > 0
+                          ? QObject::tr("stiffness %1 N/m").arg(localNumber(d.stiffness))
+                          : QObject::tr("EA %1 N").arg(localNumber(d.ea));
     return QObject::tr(
                "%1 (%2; %3 kg/m; clamps %4 kg on the contact wire, %5 kg on the "
                "messenger)")
         .arg(QString::fromStdString(d.name), k)
-        .arg(d.linearMass)
-        .arg(d.clampMassContact)
-        .arg(d.clampMassMessenger);
+        .arg(localNumber(d.linearMass))
+        .arg(localNumber(d.clampMassContact))
+        .arg(localNumber(d.clampMassMessenger));
 }
 
 void addCatenary(ReportLayout& layout, const Catenary& cat, const QString& number) {
@@ -44,7 +47,7 @@ void addCatenary(ReportLayout& layout, const Catenary& cat, const QString& numbe
     const QString ends = cat.ends == LineEnd::Fixed
                              ? QObject::tr("both wires fixed at the end supports")
                              : QObject::tr("both wires anchored %1 m beyond the end supports")
-                                   .arg(cat.anchorDistance);
+                                   .arg(localNumber(cat.anchorDistance));
     const QString extent = QObject::tr("%1 m from x = %2 m to x = %3 m")
                                .arg(n(cat.length(), 1))
                                .arg(n(cat.startX, 1))
@@ -60,8 +63,8 @@ void addCatenary(ReportLayout& layout, const Catenary& cat, const QString& numbe
     wires.rightAligned = {2, 3, 4};
     auto wire = [](const QString& role, const CatenaryWire& w) {
         return QStringList{role, QString::fromStdString(w.type.name),
-                           QString::number(w.type.linearMass, 'g', 4),
-                           QString::number(w.type.ei, 'g', 4), n(w.tension / 1e3, 2)};
+                           localNumber(w.type.linearMass, 4, 'g'), localNumber(w.type.ei, 4, 'g'),
+                           n(w.tension / 1e3, 2)};
     };
     wires.rows << wire(QObject::tr("contact wire"), cat.contactWire)
                << wire(QObject::tr("messenger wire"), cat.messengerWire);
@@ -123,7 +126,7 @@ void addCatenary(ReportLayout& layout, const Catenary& cat, const QString& numbe
         stitch.rows << QStringList{QString::number(s + 1),
                                    n(sx[s], 2),
                                    QString::fromStdString(sw->type.name),
-                                   QString::number(sw->type.linearMass, 'g', 4),
+                                   localNumber(sw->type.linearMass, 4, 'g'),
                                    n(sw->length, 2),
                                    n(sw->tension / 1e3, 2),
                                    at.join(", ")};
@@ -186,7 +189,7 @@ void addInputs(ReportLayout& layout, const ReportContext& ctx, int section) {
                               .arg(n(c.evaluation.windowStart, 1), n(c.evaluation.windowEnd, 1))}
            << QStringList{QObject::tr("low-pass filter of the contact force"),
                           QObject::tr("0 to %1 Hz (4th-order Butterworth, zero phase)")
-                              .arg(c.evaluation.filterCutoff)}
+                              .arg(localNumber(c.evaluation.filterCutoff))}
            << QStringList{QObject::tr("supports where the uplift is evaluated"),
                           uplift.isEmpty() ? QObject::tr("none")
                                            : QObject::tr("x = %1 m").arg(uplift.join(", "))};

@@ -1,4 +1,5 @@
 #include "ui/export/report_measurement.hpp"
+#include "ui/language.hpp"
 
 #include <QObject>
 
@@ -23,10 +24,10 @@ void addMeasurementComparison(ReportLayout& layout, const ReportContext& ctx, in
                     "the diagrams of section 4.")
             .arg(m.fileName())
             .arg(m.record.force.size())
-            .arg(m.statistics.samplingRate, 0, 'f', 0)
-            .arg(ctx.c.evaluation.filterCutoff)
-            .arg(ctx.c.evaluation.windowStart)
-            .arg(ctx.c.evaluation.windowEnd),
+            .arg(localNumber(m.statistics.samplingRate, 0))
+            .arg(localNumber(ctx.c.evaluation.filterCutoff))
+            .arg(localNumber(ctx.c.evaluation.windowStart))
+            .arg(localNumber(ctx.c.evaluation.windowEnd)),
         9);
     layout.paragraph(measurementSummary(c, m.fileName()), 9, true);
     ReportTable t;
@@ -38,7 +39,7 @@ void addMeasurementComparison(ReportLayout& layout, const ReportContext& ctx, in
         const double k = measuredItemScale(r.item);
         const int d = measuredItemDecimals(r.item);
         const auto f = [&](double v, bool sign = false) {
-            QString s = QString::number(v * k, 'f', d);
+            QString s = localNumber(v * k, d);
             return sign && v > 0 ? "+" + s : s;
         };
         QString tol = QObject::tr("—"), agreement = QObject::tr("—");

@@ -1,4 +1,5 @@
 #include "ui/export/report_results.hpp"
+#include "ui/language.hpp"
 
 #include <QObject>
 #include <algorithm>
@@ -9,7 +10,7 @@ namespace catenaria::ui {
 namespace {
 
 QString n(double v, int digits) {
-    return QString::number(v, 'f', digits);
+    return localNumber(v, digits);
 }
 
 // What a reader sees in each diagram.
@@ -19,7 +20,7 @@ QString caption(Diagram d, const ReportContext& ctx) {
             return QObject::tr(
                        "Contact force along the line: as computed (light) and filtered "
                        "0–%1 Hz, per pantograph; supports and evaluation window marked.")
-                .arg(ctx.c.evaluation.filterCutoff);
+                .arg(localNumber(ctx.c.evaluation.filterCutoff));
         case Diagram::Elevation:
             return QObject::tr(
                 "Height of the contact wire under each pantograph's head along "
@@ -69,11 +70,11 @@ void addStaticState(ReportLayout& layout, const ReportContext& ctx, int section)
                             "support, %3 mm/N at mid-span, from %4 to %5 mm/N along the span "
                             "(non-uniformity %6 %).")
                     .arg(elasticitySpan(cat) + 1)
-                    .arg(el.atSupport * 1e3, 0, 'f', 3)
-                    .arg(el.atMidspan * 1e3, 0, 'f', 3)
-                    .arg(el.min * 1e3, 0, 'f', 3)
-                    .arg(el.max * 1e3, 0, 'f', 3)
-                    .arg(el.nonuniformity() * 100, 0, 'f', 1),
+                    .arg(localNumber(el.atSupport * 1e3, 3))
+                    .arg(localNumber(el.atMidspan * 1e3, 3))
+                    .arg(localNumber(el.min * 1e3, 3))
+                    .arg(localNumber(el.max * 1e3, 3))
+                    .arg(localNumber(el.nonuniformity() * 100, 1)),
                 9);
             layout.figure(ctx.figures.elasticity[static_cast<int>(i)].image,
                           QObject::tr("Figure %1.%2 — %3")
@@ -88,7 +89,7 @@ void addStaticState(ReportLayout& layout, const ReportContext& ctx, int section)
                        2);
         layout.paragraph(QObject::tr("Largest difference between the designed and the computed "
                                      "contact wire height at the droppers: %1 mm.")
-                             .arg(cs.check.maxHeightError * 1e3, 0, 'f', 2),
+                             .arg(localNumber(cs.check.maxHeightError * 1e3, 2)),
                          9);
         ReportTable t;
         t.header = QStringList{QObject::tr("span"),

@@ -1,4 +1,5 @@
 #include "ui/export/report_verdict_page.hpp"
+#include "ui/language.hpp"
 
 #include <QFontMetricsF>
 #include <QObject>
@@ -51,7 +52,7 @@ void addVerdictPage(ReportLayout& layout, const ReportContext& ctx,
                      10.5);
     const int count = static_cast<int>(ctx.c.train.size());
     const QString name = QString::fromStdString(ctx.c.name);
-    const QString speed = QString::number(ctx.speedKmh(), 'f', 0);
+    const QString speed = localNumber(ctx.speedKmh(), 0);
     layout.paragraph(
         count == 1
             ? QObject::tr("Case %1: one pantograph at %2 km/h.").arg(name, speed)
@@ -64,9 +65,9 @@ void addVerdictPage(ReportLayout& layout, const ReportContext& ctx,
     layout.paragraph(verdictSummary(ctx.verdict), 10.5, true);
     layout.paragraph(QObject::tr("Contact force filtered from 0 to %1 Hz and evaluated between "
                                  "x = %2 m and x = %3 m along the line.")
-                         .arg(ctx.c.evaluation.filterCutoff)
-                         .arg(ctx.c.evaluation.windowStart)
-                         .arg(ctx.c.evaluation.windowEnd),
+                         .arg(localNumber(ctx.c.evaluation.filterCutoff))
+                         .arg(localNumber(ctx.c.evaluation.windowStart))
+                         .arg(localNumber(ctx.c.evaluation.windowEnd)),
                      9);
     ReportTable t;
     t.header = QStringList{QObject::tr("quantity"), QObject::tr("pantograph"),
@@ -88,9 +89,9 @@ void addStatistics(ReportLayout& layout, const ReportContext& ctx, int section) 
     layout.heading(QObject::tr("%1 Contact force statistics").arg(section));
     layout.paragraph(QObject::tr("Statistics of the contact force filtered from 0 to %1 Hz in "
                                  "the evaluation window x = %2 m to %3 m.")
-                         .arg(ctx.c.evaluation.filterCutoff)
-                         .arg(ctx.c.evaluation.windowStart)
-                         .arg(ctx.c.evaluation.windowEnd),
+                         .arg(localNumber(ctx.c.evaluation.filterCutoff))
+                         .arg(localNumber(ctx.c.evaluation.windowStart))
+                         .arg(localNumber(ctx.c.evaluation.windowEnd)),
                      9);
     ReportTable stats;
     stats.header = QStringList{QObject::tr("pantograph"),
@@ -104,15 +105,15 @@ void addStatistics(ReportLayout& layout, const ReportContext& ctx, int section) 
     stats.rightAligned = {0, 1, 2, 3, 4, 5, 6, 7};
     for (std::size_t p = 0; p < ctx.r.pantographs.size(); ++p) {
         const auto& s = ctx.r.pantographs[p].totalStats;
-        auto f = [](double v) { return QString::number(v, 'f', 1); };
+        auto f = [](double v) { return localNumber(v, 1); };
         stats.rows << QStringList{
             QString::number(p + 1), f(s.mean), f(s.sigma), f(s.statMax),
-            f(s.statMin),           f(s.max),  f(s.min),   QString::number(s.lossPercent, 'f', 3)};
+            f(s.statMin),           f(s.max),  f(s.min),   localNumber(s.lossPercent, 3)};
     }
     layout.table(stats);
     layout.paragraph(QObject::tr("Largest uplift of the contact wire at the evaluated supports: "
                                  "%1 mm.")
-                         .arg(ctx.r.maxUpliftAtEvaluatedSupports * 1e3, 0, 'f', 1),
+                         .arg(localNumber(ctx.r.maxUpliftAtEvaluatedSupports * 1e3, 1)),
                      9);
     if (!ctx.verdict.reported.empty()) {
         layout.paragraph(QObject::tr("Values reported without a criterion for this case:"), 9,

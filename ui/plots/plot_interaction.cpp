@@ -1,4 +1,5 @@
 #include "ui/plots/plot_interaction.hpp"
+#include "ui/language.hpp"
 
 #include <QApplication>
 #include <QClipboard>
@@ -32,7 +33,7 @@ QString unitOf(const QString& label) {
 QString number(double v, double span) {
     const int decimals =
         span > 0 ? std::clamp(3 - static_cast<int>(std::floor(std::log10(span))), 0, 6) : 3;
-    return QString::number(v, 'f', decimals);
+    return localNumber(v, decimals);
 }
 
 QString withUnit(double v, const QCPAxis* axis) {
@@ -297,7 +298,7 @@ QString PlotInteraction::crosshairAt(const QPointF& pos) {
                 const QString label = map->colorScale() ? map->colorScale()->label() : QString();
                 lines << tr("%1: %2")
                              .arg(label.isEmpty() ? tr("value") : label)
-                             .arg(map->data()->data(x, y), 0, 'f', 1);
+                             .arg(localNumber(map->data()->data(x, y), 1));
             }
     m_readout = lines.join('\n');
     if (rect == mainRect()) {

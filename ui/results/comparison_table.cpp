@@ -1,4 +1,5 @@
 #include "ui/results/comparison_table.hpp"
+#include "ui/language.hpp"
 
 #include <QEvent>
 #include <QHeaderView>
@@ -41,7 +42,7 @@ std::vector<Quantity> quantities() {
 QTableWidgetItem* number(double v, int decimals, bool delta = false) {
     // A difference that rounds to zero reads "0.0", not "-0.0" or "+0.0".
     const bool zero = std::abs(v) < 0.5 * std::pow(10.0, -decimals);
-    QString t = QString::number(zero ? 0.0 : v, 'f', decimals);
+    QString t = localNumber(zero ? 0.0 : v, decimals);
     if (delta && v > 0 && !zero)
         t.prepend('+');
     auto* item = new QTableWidgetItem(t);

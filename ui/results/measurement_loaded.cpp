@@ -1,4 +1,5 @@
 #include "ui/results/measurement_loaded.hpp"
+#include "ui/language.hpp"
 
 #include <QFileInfo>
 #include <QObject>
@@ -46,21 +47,21 @@ std::optional<LoadedMeasurement> compareMeasurement(const QString& path,
     if (m.statistics.force.samples == 0)
         return fail(QObject::tr("%1: no sample lies in the case's evaluation window %2–%3 m.")
                         .arg(name)
-                        .arg(e.windowStart, 0, 'f', 1)
-                        .arg(e.windowEnd, 0, 'f', 1));
+                        .arg(localNumber(e.windowStart, 1))
+                        .arg(localNumber(e.windowEnd, 1)));
     if (!(e.filterCutoff < 0.5 * m.statistics.samplingRate))
         return fail(QObject::tr("%1: sampled at %2 Hz, too slowly for the %3 Hz filter (it needs "
                                 "more than twice the cut-off).")
                         .arg(name)
-                        .arg(m.statistics.samplingRate, 0, 'f', 1)
-                        .arg(e.filterCutoff, 0, 'f', 1));
+                        .arg(localNumber(m.statistics.samplingRate, 1))
+                        .arg(localNumber(e.filterCutoff, 1)));
     std::string upliftError;
     const std::optional<double> uplift = post::simulatedUpliftFor(r, record, &upliftError);
     if (!upliftError.empty())
         return fail(QObject::tr("%1: the support of its uplift column, x = %2 m, is not a "
                                 "support of the case's line (within 10 mm).")
                         .arg(name)
-                        .arg(record.upliftSupport.value_or(0.0), 0, 'f', 2));
+                        .arg(localNumber(record.upliftSupport.value_or(0.0), 2)));
     m.comparison = post::compareWithMeasurement(r.pantographs.front().totalStats, m.statistics,
                                                 uplift, record.noiseSigma, e.filterCutoff);
     return m;

@@ -1,4 +1,5 @@
 #include "ui/results/measurement_overlay.hpp"
+#include "ui/language.hpp"
 
 #include <qcustomplot.h>
 
@@ -62,11 +63,10 @@ int supportIndex(const dynamics::SimulationResult& r, double x) {
 bool efforts(QCustomPlot& p, const SimulationCase& c, const LoadedMeasurement& m) {
     std::vector<double> xs, ys;
     samplesOnLine(c, m.statistics.position, m.statistics.filtered, xs, ys);
-    addDecimated(
-        measuredLine(
-            p,
-            QObject::tr("measured (%1), 0–%2 Hz").arg(m.fileName()).arg(c.evaluation.filterCutoff)),
-        xs, ys);
+    addDecimated(measuredLine(p, QObject::tr("measured (%1), 0–%2 Hz")
+                                     .arg(m.fileName())
+                                     .arg(localNumber(c.evaluation.filterCutoff))),
+                 xs, ys);
     return !xs.empty();
 }
 
@@ -111,8 +111,8 @@ bool distribution(QCustomPlot& p, const SimulationCase& c, const dynamics::Simul
     }
     auto* fit = measuredLine(p,
                              QObject::tr("measured normal fit: Fm %1 N, σ %2 N")
-                                 .arg(s.mean, 0, 'f', 1)
-                                 .arg(s.sigma, 0, 'f', 1),
+                                 .arg(localNumber(s.mean, 1))
+                                 .arg(localNumber(s.sigma, 1)),
                              Qt::DashLine);
     fit->setData(nx, ny, true);
     return count > 0;
@@ -143,7 +143,7 @@ bool elevation(QCustomPlot& p, const SimulationCase& c, const dynamics::Simulati
     samplesOnLine(c, xs, ys, xo, yo);
     addDecimated(measuredLine(p, QObject::tr("measured (%1): contact wire at the support x = %2 m")
                                      .arg(m.fileName())
-                                     .arg(r.supportX[s], 0, 'f', 1)),
+                                     .arg(localNumber(r.supportX[s], 1))),
                  xo, yo);
     if (!r.pantographs.empty() && s < static_cast<int>(r.supportUplift.size())) {
         std::vector<double> sx, sy;
@@ -153,7 +153,7 @@ bool elevation(QCustomPlot& p, const SimulationCase& c, const dynamics::Simulati
         auto* g = p.addGraph();
         g->setPen(QPen(QColor(90, 90, 90), 1.3, Qt::DashDotLine));
         g->setName(QObject::tr("simulated: contact wire at the support x = %1 m")
-                       .arg(r.supportX[s], 0, 'f', 1));
+                       .arg(localNumber(r.supportX[s], 1)));
         addDecimated(g, sx, sy);
     }
     return !xo.empty();
@@ -179,7 +179,7 @@ bool positionTime(QCustomPlot& p, const SimulationCase& c, const dynamics::Simul
             p, s >= 0 ? QObject::tr("measured (%1): uplift at the support x = "
                                     "%2 m")
                             .arg(m.fileName())
-                            .arg(r.supportX[s], 0, 'f', 1)
+                            .arg(localNumber(r.supportX[s], 1))
                       : QObject::tr("measured (%1): uplift at its support").arg(m.fileName())),
         t, u);
     if (s >= 0 && s < static_cast<int>(r.supportUplift.size())) {
@@ -188,8 +188,8 @@ bool positionTime(QCustomPlot& p, const SimulationCase& c, const dynamics::Simul
             st.push_back(r.time[r.outputIndex[k]]), su.push_back(r.supportUplift[s][k] * 1e3);
         auto* g = p.addGraph();
         g->setPen(QPen(QColor(90, 90, 90), 1.3, Qt::DashDotLine));
-        g->setName(
-            QObject::tr("simulated: uplift at the support x = %1 m").arg(r.supportX[s], 0, 'f', 1));
+        g->setName(QObject::tr("simulated: uplift at the support x = %1 m")
+                       .arg(localNumber(r.supportX[s], 1)));
         addDecimated(g, st, su);
     }
     return !t.empty();

@@ -1,4 +1,5 @@
 #include "ui/results/measurement_table.hpp"
+#include "ui/language.hpp"
 
 #include <QEvent>
 #include <QHeaderView>
@@ -52,8 +53,8 @@ QString measurementSummary(const post::MeasuredComparison& c, const QString& fil
                "tolerance that noise explains.")
         .arg(fileName)
         .arg(c.measuredSamples)
-        .arg(*c.noiseSigma, 0, 'g', 3)
-        .arg(c.filteredNoiseSigma, 0, 'f', 2)
+        .arg(localNumber(*c.noiseSigma, 3, 'g'))
+        .arg(localNumber(c.filteredNoiseSigma, 2))
         .arg(c.agreeing())
         .arg(c.judged());
 }
@@ -62,7 +63,7 @@ namespace {
 
 QTableWidgetItem* number(double v, int decimals, bool sign = false) {
     const bool zero = std::abs(v) < 0.5 * std::pow(10.0, -decimals);
-    QString t = QString::number(zero ? 0.0 : v, 'f', decimals);
+    QString t = localNumber(zero ? 0.0 : v, decimals);
     if (sign && v > 0 && !zero)
         t.prepend('+');
     auto* item = new QTableWidgetItem(t);
@@ -125,15 +126,15 @@ void MeasurementTable::setComparison(const post::MeasuredComparison& c) {
             setItem(row, Agreement, mark);
             continue;
         }
-        auto* tol = new QTableWidgetItem(QString::fromUtf8("± ") +
-                                         QString::number(*r.tolerance * k, 'f', d));
+        auto* tol =
+            new QTableWidgetItem(QString::fromUtf8("± ") + localNumber(*r.tolerance * k, d));
         tol->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         tol->setData(Qt::UserRole, *r.tolerance * k);
         const bool carriesNoise = std::abs(r.expected - r.simulated) > 1e-12;
         tol->setToolTip(carriesNoise
                             ? tr("The record agrees when it lies within the tolerance of %1, "
                                  "the simulated value with the record's filtered noise added.")
-                                  .arg(r.expected * k, 0, 'f', d)
+                                  .arg(localNumber(r.expected * k, d))
                             : tr("The record agrees when it lies within the tolerance of the "
                                  "simulated value."));
         setItem(row, Tolerance, tol);

@@ -53,7 +53,12 @@ void ResultsWindow::changeEvent(QEvent* e) {
             drawAll();
             fillStatistics();
             showMeasurement();
+        } else {
+            for (int i = 0; i < 5; ++i)
+                drawNotRun(*m_plots[i], kAllDiagrams[i]);
+            m_verdictSummary->setText(notRunText());
         }
+        updateExports();
     }
     QWidget::changeEvent(e);
 }
@@ -102,6 +107,9 @@ void ResultsWindow::drawAll() {
         if (m_measurement)
             overlayMeasurement(*m_plots[i], kAllDiagrams[i], m_case, *m_result, *m_measurement);
     }
+    drawPrevious();
+    // What the heights of the position / time diagram are measured from (ui/diagrams.hpp).
+    m_plots[4]->setToolTip(datumExplanation(m_case) + "\n\n" + m_plots[0]->toolTip());
     std::vector<ComparedRun> table{{0, m_label, m_case, m_result}};
     table.insert(table.end(), m_compared.begin(), m_compared.end());
     m_comparison->setRuns(m_compared.empty() ? std::vector<ComparedRun>{} : table);

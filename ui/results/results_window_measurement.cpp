@@ -32,7 +32,8 @@ void ResultsWindow::buildMeasurementControls(QWidget* statisticsPage, QHBoxLayou
     }
     auto* open = new QPushButton(tr("Compare with a measurement…"));
     open->setObjectName("compareMeasurement");
-    open->setToolTip(
+    open->setProperty(
+        "enabledTip",  // updateExports() shows it once there is a run
         tr("Opens a measured contact-force record (CSV: position_m or time_s, force_N, "
            "optionally uplift_mm; docs/measurements.md), filters and windows it exactly as "
            "this run, draws it over the diagrams and sets its statistics beside the run's on "

@@ -1,4 +1,5 @@
 #include "ui/results/run_list.hpp"
+#include "ui/language.hpp"
 
 #include <QEvent>
 #include <QHeaderView>
@@ -14,7 +15,7 @@
 namespace catenaria::ui {
 
 QString runLabel(const QString& caseName, double speedKmh, const QDateTime& at) {
-    QString s = QObject::tr("%1, %2 km/h").arg(caseName).arg(speedKmh, 0, 'f', 0);
+    QString s = QObject::tr("%1, %2 km/h").arg(caseName).arg(localNumber(speedKmh, 0));
     if (at.isValid())
         s += ", " + at.toLocalTime().toString("yyyy-MM-dd HH:mm:ss");
     return s;
@@ -69,7 +70,7 @@ void RunList::refresh() {
                 item->setData(0, Qt::UserRole, r.id);
                 item->setText(0, r.caseName);
                 item->setText(1, r.createdAt.toLocalTime().toString("yyyy-MM-dd HH:mm:ss"));
-                item->setText(2, QString::number(r.speedKmh, 'f', 0));
+                item->setText(2, localNumber(r.speedKmh, 0));
                 item->setText(3, QString::number(r.pantographs));
                 item->setText(4, r.line);
                 item->setTextAlignment(2, Qt::AlignRight | Qt::AlignVCenter);
@@ -77,7 +78,7 @@ void RunList::refresh() {
                 item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
                 item->setCheckState(0, keep.contains(r.id) ? Qt::Checked : Qt::Unchecked);
                 item->setToolTip(
-                    0, tr("Run %1, computed in %2 s").arg(r.id).arg(r.wallSeconds, 0, 'f', 1));
+                    0, tr("Run %1, computed in %2 s").arg(r.id).arg(localNumber(r.wallSeconds, 1)));
             }
     for (int c = 0; c < m_view->columnCount(); ++c)
         m_view->resizeColumnToContents(c);

@@ -1,4 +1,5 @@
 #include "ui/results/run_overlay.hpp"
+#include "ui/language.hpp"
 
 #include <qcustomplot.h>
 
@@ -54,7 +55,7 @@ void overlayRun(QCustomPlot& p, Diagram d, const SimulationCase& c,
                                   QObject::tr("%1 — pantograph %2, 0–%3 Hz")
                                       .arg(label)
                                       .arg(i + 1)
-                                      .arg(c.evaluation.filterCutoff)),
+                                      .arg(localNumber(c.evaluation.filterCutoff))),
                              xs, ys);
             }
             break;
@@ -97,8 +98,8 @@ void overlayRun(QCustomPlot& p, Diagram d, const SimulationCase& c,
             auto* g = line(p, index, 0,
                            QObject::tr("%1 — pantograph 1, Fm %2 N, σ %3 N")
                                .arg(label)
-                               .arg(s.mean, 0, 'f', 1)
-                               .arg(s.sigma, 0, 'f', 1));
+                               .arg(localNumber(s.mean, 1))
+                               .arg(localNumber(s.sigma, 1)));
             g->setLineStyle(QCPGraph::lsStepCenter);
             g->setData(centres, density, true);
             break;

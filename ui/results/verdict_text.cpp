@@ -1,4 +1,5 @@
 #include "ui/results/verdict_text.hpp"
+#include "ui/language.hpp"
 
 #include <QCoreApplication>
 #include <cmath>
@@ -20,7 +21,7 @@ QString unitOf(post::Quantity q) {
 // Limits are quoted to one decimal (forces, uplift) or as given (percentages).
 QString bound(post::Quantity q, double v) {
     const int digits = v == std::round(v) ? 0 : 1;
-    return QString::number(v, 'f', digits) + " " + unitOf(q);
+    return localNumber(v, digits) + " " + unitOf(q);
 }
 
 }  // namespace
@@ -51,11 +52,11 @@ QString quantityName(post::Quantity q) {
 QString quantityValue(post::Quantity q, double value) {
     switch (q) {
         case post::Quantity::Uplift:
-            return QString::number(value, 'f', 1);
+            return localNumber(value, 1);
         case post::Quantity::ContactLoss:
-            return QString::number(value, 'f', 3);
+            return localNumber(value, 3);
         default:
-            return QString::number(value, 'f', 2);
+            return localNumber(value, 2);
     }
 }
 
@@ -71,11 +72,11 @@ QString criterionText(const post::Check& c, double v) {
             if (c.lower == c.upper)
                 return QCoreApplication::translate("Verdict",
                                                    "EN 50318:2002 accepted value at %1 km/h: %2")
-                    .arg(v, 0, 'f', 0)
+                    .arg(localNumber(v, 0))
                     .arg(bound(c.quantity, c.upper));
             return QCoreApplication::translate("Verdict",
                                                "EN 50318:2002 accepted range at %1 km/h: %2 to %3")
-                .arg(v, 0, 'f', 0)
+                .arg(localNumber(v, 0))
                 .arg(bound(c.quantity, c.lower), bound(c.quantity, c.upper));
         case post::Basis::En50367MeanForceMax:
             return (high ? QCoreApplication::translate(
@@ -124,7 +125,7 @@ QString reportedNote(const post::Reported& r) {
                    "Verdict",
                    "not judged: the line must leave 2·S0 = %1 mm for the steady arm to rise (TSI "
                    "Energy 4.2.12); compare with its design")
-            .arg(2.0 * r.value, 0, 'f', 1);
+            .arg(localNumber(2.0 * r.value, 1));
     return QCoreApplication::translate(
         "Verdict", "no criterion outside the EN 50318 reference case; reported as computed");
 }
