@@ -1,4 +1,5 @@
 #include "ui/core_text.hpp"
+#include "ui/language.hpp"
 
 #include <QCoreApplication>
 #include <QRegularExpression>
@@ -110,6 +111,11 @@ QString piece(const QString& text, int depth) {
     const QString where = location(text);
     if (!where.isNull())
         return where;
+    // A number (with its unit, if any) in the digits of the interface language: core writes
+    // "0.05 m", Spanish reads "0,05 m".
+    static const QRegularExpression number(R"(^(-?\d+)\.(\d+)( \S+)?$)");
+    if (const auto m = number.match(text); m.hasMatch())
+        return m.captured(1) + numberLocale().decimalPoint() + m.captured(2) + m.captured(3);
     return depth < 2 ? translated(text, depth + 1) : text;
 }
 

@@ -73,6 +73,12 @@ TEST_CASE("core messages are shown in Spanish, locations and all", "[ui][transla
     CHECK(ui::coreText(msg) ==
           "catenaria 1, vano 3, péndola 2: la posición 99 m está más allá de la longitud del "
           "vano, 60 m.");
+    // A number with decimals in the Spanish digits (a decimal comma), its unit kept.
+    SimulationCase half = en50318Case(250.0);
+    half.catenaries[0].spans[2].droppers[1].position = 99.5;
+    const std::string halfMessage = validateCase(half).front();
+    REQUIRE(halfMessage.find("99.5 m") != std::string::npos);
+    CHECK(ui::coreText(halfMessage).contains("la posición 99,5 m está más allá"));
     // requireValid's summary: the first problem and how many more.
     SimulationCase two = en50318Case(250.0);
     two.catenaries[0].contactWire.tension = -5.0;
