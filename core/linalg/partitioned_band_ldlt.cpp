@@ -17,9 +17,13 @@ int blockLength(int n, int lanes, int w) {
 }  // namespace
 
 // Eight lanes once each block is long against its spikes (measured at 4 802 and 9 602 unknowns,
-// w = 5: 8 lanes 10–20 % faster than 4 with AVX2 and AVX-512; from ~48 000 unknowns the factor
-// no longer fits the second-level cache and both are bound by its loads, equal within 3 %).
-int PartitionedBandLdlt::lanesFor(int n, int w) {
+// w = 5: with AVX-512 8 lanes are 10–20 % faster than 4, with AVX2 within ±5 %; from ~48 000
+// unknowns the factor no longer fits the second-level cache and both are bound by its loads,
+// equal within 3 %). The SSE2 baseline has too few registers for 8: 4 lanes (15.5 µs at 4 802
+// unknowns against 20.5).
+int PartitionedBandLdlt::lanesFor(int n, int w, SimdLevel s) {
+    if (s == SimdLevel::Baseline)
+        return 4;
     return blockLength(n, 8, w) >= 64 * w ? 8 : 4;
 }
 
@@ -32,7 +36,7 @@ bool PartitionedBandLdlt::factorize(const Eigen::SparseMatrix<double>& a, int la
     m_n = static_cast<int>(a.rows());
     m_w = std::max(1, BandedLdlt::bandwidthOf(a));
     const int w = m_w;
-    const int P = lanes == 0 ? lanesFor(m_n, w) : lanes;
+    const int P = lanes == 0 ? lanesFor(m_n, w, m_simd) : lanes;
     if (std::find(std::begin(kLaneCounts), std::end(kLaneCounts), P) == std::end(kLaneCounts))
         return false;
     m_lanes = P;

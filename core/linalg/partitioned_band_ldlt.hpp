@@ -54,8 +54,9 @@ class PartitionedBandLdlt {
     int bandwidth() const { return m_w; }
     int lanes() const { return m_lanes; }
     long storedEntries() const;
-    // The lane count factorize(a, 0) takes for n unknowns and half-bandwidth w.
-    static int lanesFor(int n, int w);
+    // The lane count factorize(a, 0) takes for n unknowns, half-bandwidth w and kernels of
+    // level s (those of simdLevel() when factorize() runs).
+    static int lanesFor(int n, int w, SimdLevel s);
     // The instruction set of the lane kernels: the best the CPU has, unless a test forces a
     // lower one (a level above cpuSimdLevel() is clamped to it).
     SimdLevel simdLevel() const { return m_simd; }

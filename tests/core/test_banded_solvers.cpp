@@ -164,6 +164,18 @@ TEST_CASE("the sparse factor adds d∘q to the solution for every backend", "[co
     }
 }
 
+TEST_CASE("the split solve takes 8 lanes where they were measured faster", "[core][linalg]") {
+    using linalg::PartitionedBandLdlt;
+    using linalg::SimdLevel;
+    CHECK(PartitionedBandLdlt::lanesFor(4802, 5, SimdLevel::Avx512) == 8);
+    CHECK(PartitionedBandLdlt::lanesFor(4802, 5, SimdLevel::Avx2) == 8);
+    CHECK(PartitionedBandLdlt::lanesFor(4802, 5, SimdLevel::Baseline) == 4);
+    CHECK(PartitionedBandLdlt::lanesFor(2000, 5, SimdLevel::Avx512) == 4);  // blocks < 64·w
+    PartitionedBandLdlt f;
+    REQUIRE(f.factorize(bandSpd(4802, 5, 1.0, 29u, false)));
+    CHECK(f.lanes() == PartitionedBandLdlt::lanesFor(4802, 5, linalg::cpuSimdLevel()));
+}
+
 TEST_CASE("the partitioned banded solve declines small and indefinite matrices", "[core][linalg]") {
     linalg::PartitionedBandLdlt f;
     CHECK_FALSE(f.factorize(bandSpd(100, 7, 1.0, 3u, false)));      // blocks too short to split
