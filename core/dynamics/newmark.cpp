@@ -55,6 +55,7 @@ class Newmark final : public TimeIntegrator {
             for (std::size_t k = 0; k < m_extra.value.size(); ++k)
                 m_extra.value[k] *= 1.0 - c3 * m_gb[m_extra.row[k]];
             m_pq = m_ra.array() - m_gb.array() * (c0 + c3 * m_ra.array());
+            m_pqRuns = Runs(m_pq);  // used when it has few runs (one per Rayleigh block)
         }
         // Influence columns by local substitutions where K_eff's columns decay (active_set.hpp).
         m_solver.reset([this](Vector& v) { m_factor.solveInPlace(v); }, keff, w);
@@ -82,7 +83,10 @@ class Newmark final : public TimeIntegrator {
         PhaseClock clock(m_profile);
         if (m_fast) {
             const double c[6] = {c0, c1, c2, c3, c4, c5};
-            newmarkPredictors(c, s.u, s.v, s.a, m_pq, m_p, m_q);
+            if (m_pqRuns.value.size() <= 64)
+                newmarkPredictors(c, s.u, s.v, s.a, m_pqRuns, m_p, m_q);
+            else
+                newmarkPredictors(c, s.u, s.v, s.a, m_pq, m_p, m_q);
             m_massDiagonals.multiplyAdd(sys.load(), m_p, m_rhs);
             m_extra.multiplyAdd(m_q, m_rhs);
             clock.mark(Phase::Product);
@@ -230,6 +234,7 @@ class Newmark final : public TimeIntegrator {
     std::vector<double> m_fs, m_fsPrev;
     bool m_fast = false;
     Vector m_ra, m_rb, m_gb, m_pq;
+    Runs m_pqRuns;
     SparseMatrix m_cExtra;
     SymmetricDiagonals m_massDiagonals;
     SparseEntries m_extra;

@@ -124,6 +124,18 @@ void predictors(const double* cs, const double* __restrict u, const double* __re
 }
 
 CATENARIA_SIMD_CLONES
+void predictorsConstant(const double* cs, const double* __restrict u, const double* __restrict v,
+                        const double* __restrict a, double pq, double* __restrict p,
+                        double* __restrict q, int n) {
+    const double c0 = cs[0], c1 = cs[1], c2 = cs[2], c3 = cs[3], c4 = cs[4], c5 = cs[5];
+    for (int i = 0; i < n; ++i) {
+        const double qi = c3 * u[i] + c4 * v[i] + c5 * a[i];
+        q[i] = qi;
+        p[i] = c0 * u[i] + c1 * v[i] + c2 * a[i] + pq * qi;
+    }
+}
+
+CATENARIA_SIMD_CLONES
 void updateLoop(double c0, double c1, double c2, double dt, double gamma,
                 const double* __restrict u1, const double* __restrict u, double* __restrict v,
                 double* __restrict a, int n) {
@@ -280,6 +292,30 @@ void newmarkPredictors(const double c[6], const Eigen::VectorXd& u, const Eigen:
     p.resize(n);
     q.resize(n);
     predictors(c, u.data(), v.data(), a.data(), pq.data(), p.data(), q.data(), n);
+}
+
+Runs::Runs(const Eigen::VectorXd& x) {
+    const int n = static_cast<int>(x.size());
+    for (int i = 0; i < n; ++i)
+        if (i == 0 ||
+            std::bit_cast<std::uint64_t>(x[i]) != std::bit_cast<std::uint64_t>(x[i - 1])) {
+            start.push_back(i);
+            value.push_back(x[i]);
+        }
+    start.push_back(n);
+}
+
+void newmarkPredictors(const double c[6], const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                       const Eigen::VectorXd& a, const Runs& pq, Eigen::VectorXd& p,
+                       Eigen::VectorXd& q) {
+    const int n = static_cast<int>(u.size());
+    p.resize(n);
+    q.resize(n);
+    for (std::size_t k = 0; k + 1 < pq.start.size(); ++k) {
+        const int lo = pq.start[k], len = pq.start[k + 1] - lo;
+        predictorsConstant(c, u.data() + lo, v.data() + lo, a.data() + lo, pq.value[k],
+                           p.data() + lo, q.data() + lo, len);
+    }
 }
 
 void centralDifferenceStep(const SymmetricDiagonals& negK, const SparseEntries& negExtra,

@@ -59,10 +59,24 @@ struct SparseEntries {
     void multiplyAdd(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
 };
 
+// A per-DOF vector held as runs of equal values (a Rayleigh coefficient: one run per block of
+// the system, two in a catenary with its pantographs), so that a pass reads a constant instead
+// of a stream.
+struct Runs {
+    std::vector<int> start;  // run k is rows [start[k], start[k + 1]); start.back() = n
+    std::vector<double> value;
+    Runs() = default;
+    explicit Runs(const Eigen::VectorXd& x);
+};
+
 // The Newmark predictors of the one-product right-hand side (newmark.cpp):
 //   q = c3 u + c4 v + c5 a,  p = c0 u + c1 v + c2 a + pq∘q.
 void newmarkPredictors(const double c[6], const Eigen::VectorXd& u, const Eigen::VectorXd& v,
                        const Eigen::VectorXd& a, const Eigen::VectorXd& pq, Eigen::VectorXd& p,
+                       Eigen::VectorXd& q);
+// The same with pq as runs: the same operations on the same values (bit for bit).
+void newmarkPredictors(const double c[6], const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                       const Eigen::VectorXd& a, const Runs& pq, Eigen::VectorXd& p,
                        Eigen::VectorXd& q);
 
 // The Newmark update to the solution u1 of the step (u1 is left unspecified on return):

@@ -299,3 +299,24 @@ TEST_CASE("the product by periodic stored diagonals is the row-by-row product bi
         d.multiplyAddRows(f.data() + i, x.data(), rows.data() + i, i, i + 1);
     CHECK(rows == y);
 }
+
+TEST_CASE("the Newmark predictors with pq as runs equal those with pq as a vector",
+          "[core][dynamics]") {
+    const int n = 1031;
+    const Eigen::VectorXd u = randomVector(n, 61), v = randomVector(n, 62), a = randomVector(n, 63);
+    const double c[6] = {1.6e7, 4e3, 1.0, 4e3, 1.0, 0.0};
+    // One run, two (catenary and pantographs), and a vector that changes at every row.
+    Eigen::VectorXd two = Eigen::VectorXd::Constant(n, -0.37);
+    two.tail(9).setConstant(1.5);
+    for (const Eigen::VectorXd& pq :
+         {Eigen::VectorXd(Eigen::VectorXd::Constant(n, 0.25)), two, randomVector(n, 64)}) {
+        const dynamics::Runs runs(pq);
+        Eigen::VectorXd p, q, p2, q2;
+        dynamics::newmarkPredictors(c, u, v, a, pq, p, q);
+        dynamics::newmarkPredictors(c, u, v, a, runs, p2, q2);
+        CHECK(runs.start.back() == n);
+        CHECK(p2 == p);
+        CHECK(q2 == q);
+    }
+    CHECK(dynamics::Runs(two).value.size() == 2);
+}
