@@ -26,32 +26,19 @@
 #include "ui/language.hpp"
 #include "ui/main_window.hpp"
 #include "ui/ui_test_support.hpp"
+#include "ui/widget_input.hpp"
 
 using namespace catenaria;
 using test::child;
+using test::tabIndex;
+using test::typeInto;
 
 namespace {
-
-int tabIndex(QTabWidget* tabs, const QString& text) {
-    for (int i = 0; i < tabs->count(); ++i)
-        if (tabs->tabText(i) == text)
-            return i;
-    return -1;
-}
 
 bool tabIsRed(QTabWidget* tabs, const QString& text) {
     const int i = tabIndex(tabs, text);
     REQUIRE(i >= 0);
     return tabs->tabBar()->tabTextColor(i) == QColor("#b00020");
-}
-
-// Types `text` into a spin box's line edit and finishes the edit (Enter), as a user does.
-void typeInto(QDoubleSpinBox* s, const QString& text) {
-    s->setFocus();
-    s->findChild<QLineEdit*>()->setText(text);
-    QKeyEvent press(QEvent::KeyPress, Qt::Key_Return, Qt::NoModifier);
-    QApplication::sendEvent(s, &press);
-    QApplication::processEvents();
 }
 
 }  // namespace

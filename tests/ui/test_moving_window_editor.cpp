@@ -34,27 +34,14 @@
 #include "ui/results_window.hpp"
 #include "ui_test_support.hpp"
 #include "wait_for_run.hpp"
+#include "widget_input.hpp"
 
 using namespace catenaria;
 using test::child;
+using test::tabIndex;
+using test::typeInto;
 
 namespace {
-
-int tabIndex(QTabWidget* tabs, const QString& text) {
-    for (int i = 0; i < tabs->count(); ++i)
-        if (tabs->tabText(i) == text)
-            return i;
-    return -1;
-}
-
-// Types `text` into a spin box's line edit and finishes the edit (Enter), as a user does.
-void typeInto(QDoubleSpinBox* s, const QString& text) {
-    s->setFocus();
-    s->findChild<QLineEdit*>()->setText(text);
-    QKeyEvent press(QEvent::KeyPress, Qt::Key_Return, Qt::NoModifier);
-    QApplication::sendEvent(s, &press);
-    QApplication::processEvents();
-}
 
 // The first whole number of metres the rule label names ("… reaches 156 m ahead …").
 double firstLength(const QString& text) {

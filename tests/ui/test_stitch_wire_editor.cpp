@@ -41,9 +41,11 @@
 #include "ui/results_window.hpp"
 #include "ui_test_support.hpp"
 #include "wait_for_run.hpp"
+#include "widget_input.hpp"
 
 using namespace catenaria;
 using test::child;
+using test::tabIndex;
 
 namespace {
 
@@ -57,13 +59,6 @@ QAction* action(QWidget& w, const QString& text) {
 void shot(QWidget& w, const char* name) {
     QApplication::processEvents();
     test::saveScreenshot(w, QString("stitch_%1").arg(name));
-}
-
-int tabIndex(QTabWidget* tabs, const QString& text) {
-    for (int i = 0; i < tabs->count(); ++i)
-        if (tabs->tabText(i) == text)
-            return i;
-    return -1;
 }
 
 // The catenary as the case file writes it, without its name (the first edit of a shared
