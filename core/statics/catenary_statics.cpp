@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "linalg/sparse_factor.hpp"
 #include "model/validation.hpp"
@@ -16,9 +17,9 @@ struct PrescribedSolver::Factor {
     linalg::SparseFactor f;
 };
 
-PrescribedSolver::PrescribedSolver(const fem::SparseMatrix& k, std::vector<int> unknown,
+PrescribedSolver::PrescribedSolver(fem::SparseMatrix k, std::vector<int> unknown,
                                    std::vector<int> prescribed)
-    : m_k(k),
+    : m_k(std::move(k)),
       m_unknown(std::move(unknown)),
       m_prescribed(std::move(prescribed)),
       m_factor(std::make_unique<Factor>()) {

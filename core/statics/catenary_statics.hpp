@@ -54,8 +54,7 @@ fem::Vector solvePrescribed(const fem::SparseMatrix& k, const fem::Vector& f,
 class PrescribedSolver {
   public:
     // Throws RunError when K_uu is singular (a wire held nowhere).
-    PrescribedSolver(const fem::SparseMatrix& k, std::vector<int> unknown,
-                     std::vector<int> prescribed);
+    PrescribedSolver(fem::SparseMatrix k, std::vector<int> unknown, std::vector<int> prescribed);
     ~PrescribedSolver();
     fem::Vector solve(const fem::Vector& f, const fem::Vector& prescribedValues,
                       fem::Vector* reactions) const;

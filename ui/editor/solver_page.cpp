@@ -5,7 +5,6 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLabel>
-#include <QLocale>
 #include <QPushButton>
 
 #include "dynamics/moving_window.hpp"
@@ -14,6 +13,7 @@
 #include "statics/line_statics.hpp"
 #include "ui/editor/editor_widgets.hpp"
 #include "ui/error_text.hpp"
+#include "ui/language.hpp"
 
 namespace catenaria::ui {
 
@@ -173,8 +173,7 @@ void SolverPage::caseEdited(const SimulationCase& c) {
 // the line that is.
 void SolverPage::showWindowLengths() {
     const bool on = m_case && m_case->solver.movingWindow.enabled;
-    for (QWidget* w : {static_cast<QWidget*>(m_windowEps), static_cast<QWidget*>(m_windowAhead),
-                       static_cast<QWidget*>(m_windowBehind)})
+    for (QDoubleSpinBox* w : {m_windowEps, m_windowAhead, m_windowBehind})
         w->setEnabled(on);
     if (!on) {
         m_windowRule->setText(tr("Off: the whole line is integrated (the full model)."));
@@ -186,14 +185,12 @@ void SolverPage::showWindowLengths() {
         if (!m_case->catenaries.empty())
             for (const Span& sp : m_case->catenaries[0].spans)
                 line += sp.length;
-        const QLocale loc;
         m_windowRule->setText(
             tr("The window reaches %1 m ahead of the leading pantograph and %2 m behind the "
                "last one (wave rule: fastest wave %3 m/s, damping %4 1/s at the filter "
                "cut-off), of a line of %5 m; it moves at every support.")
-                .arg(loc.toString(l.ahead, 'f', 0), loc.toString(l.behind, 'f', 0),
-                     loc.toString(l.waveSpeed, 'f', 1), loc.toString(l.decayRate, 'f', 2),
-                     loc.toString(line, 'f', 0)));
+                .arg(localNumber(l.ahead, 0), localNumber(l.behind, 0), localNumber(l.waveSpeed, 1),
+                     localNumber(l.decayRate, 2), localNumber(line, 0)));
     } catch (const std::exception& e) {
         m_windowRule->setText(userErrorText(e));
     }
