@@ -238,14 +238,18 @@ CREATE INDEX results_by_case ON results(case_id, created_at);
 
 -- Studies run from the GUI (Study page): the study definition (docs/study-format.md), the case
 -- it started from, and each run with the values it was run at, the run's own case (what it was
--- computed from, so a run can be recomputed bit for bit) and its statistics.
+-- computed from, so a run can be recomputed bit for bit) and its statistics. A study keeps its
+-- own copy of the case it ran (base_case_json: the editor's case, unsaved edits included; NULL
+-- for studies stored before schema 7); a failed run keeps its reason in statistics
+-- ({"failed": "…"}) and an empty run_case when its case could not be made.
 CREATE TABLE studies (
   id INTEGER PRIMARY KEY,
   name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
   case_id INTEGER NOT NULL REFERENCES cases(id) ON DELETE CASCADE,
   definition TEXT NOT NULL,  -- JSON object, a study file
   created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')),
-  solver_version TEXT NOT NULL
+  solver_version TEXT NOT NULL,
+  base_case_json TEXT        -- JSON object, the case as the study ran it
 ) STRICT;
 
 CREATE TABLE study_runs (

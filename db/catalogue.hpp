@@ -35,7 +35,7 @@ namespace catenaria::db {
 
 class Catalogue {
   public:
-    static constexpr int kSchemaVersion = 6;
+    static constexpr int kSchemaVersion = 7;
     static constexpr int kApplicationId = 0x43415445;  // "CATE"
 
     enum class OpenMode {
@@ -155,21 +155,28 @@ class Catalogue {
     // Studies (db/catalogue_studies.cpp): a study run from the GUI, stored with the case it
     // started from, its definition (a study file) and, per run, the values it was run at, the
     // run's own case and its statistics (per pantograph: mean_N, sigma_N, …; uplift_mm).
+    // A failed run is stored too, with its one-sentence reason (statistics {"failed": reason}),
+    // so a stored study says how many of its runs are missing and why.
     struct StudyRun {
         int index = 0;
         std::vector<double> values;  // one per swept parameter
-        QJsonObject runCase;         // the case file of the run
+        QJsonObject runCase;         // the case file of the run (empty when it could not be made)
         QJsonObject statistics;      // {"pantographs": [{…}], "uplift_mm": …}
         double solverSeconds = 0.0;
+        QString error;  // empty: done; else why the run failed
+        bool done() const { return error.isEmpty(); }
     };
     struct StoredStudy {
         QString name, baseCase;
         QJsonObject definition;
+        // The case as the study ran it (the editor's case, unsaved edits included): stored with
+        // the study, never as the catalogue's case. Empty for studies stored before schema 7.
+        QJsonObject baseCaseSnapshot;
         QDateTime createdAt;  // UTC
         std::vector<StudyRun> runs;
     };
     // Stores the study and its runs in one transaction; a study of the same name is replaced.
-    // The base case must be in the catalogue.
+    // The base case (by name) must be in the catalogue; it is not changed.
     bool saveStudy(const StoredStudy& study, QString* error);
     // Names of the stored studies, newest first; optionally only those of one base case.
     QStringList studyNames(const QString& baseCase = {});

@@ -31,9 +31,11 @@ bool Catalogue::saveStudy(const StoredStudy& study, QString* error) {
                               .arg(study.baseCase, study.name)};
         exec(m_db, "DELETE FROM studies WHERE name = ?", {study.name});
         exec(m_db,
-             "INSERT INTO studies (name, case_id, definition, solver_version) VALUES (?, ?, ?, "
-             "?)",
-             {study.name, caseId, sql::compactJson(study.definition), QString(kVersionString)});
+             "INSERT INTO studies (name, case_id, definition, solver_version, base_case_json) "
+             "VALUES (?, ?, ?, ?, ?)",
+             {study.name, caseId, sql::compactJson(study.definition), QString(kVersionString),
+              study.baseCaseSnapshot.isEmpty() ? QVariant()
+                                               : QVariant(sql::compactJson(study.baseCaseSnapshot))});
         const QVariant studyId = scalar(m_db, "SELECT last_insert_rowid()");
         for (const StudyRun& r : study.runs) {
             QJsonArray values;
@@ -43,7 +45,8 @@ bool Catalogue::saveStudy(const StoredStudy& study, QString* error) {
                  "INSERT INTO study_runs (study_id, run_index, parameter_values, run_case, "
                  "statistics, solver_s) VALUES (?, ?, ?, ?, ?, ?)",
                  {studyId, r.index, sql::compactJson(values), sql::compactJson(r.runCase),
-                  sql::compactJson(r.statistics), r.solverSeconds});
+                  sql::compactJson(r.done() ? r.statistics : QJsonObject{{"failed", r.error}}),
+                  r.done() ? r.solverSeconds : 0.0});
         }
         t.commit();
     } catch (const DbError& e) {
@@ -71,7 +74,8 @@ QStringList Catalogue::studyNames(const QString& baseCase) {
 std::optional<Catalogue::StoredStudy> Catalogue::loadStudy(const QString& name, QString* error) {
     try {
         QSqlQuery q = exec(m_db,
-                           "SELECT s.id, c.name, s.definition, s.created_at FROM studies s JOIN "
+                           "SELECT s.id, c.name, s.definition, s.created_at, s.base_case_json FROM "
+                           "studies s JOIN "
                            "cases c ON c.id = s.case_id WHERE s.name = ?",
                            {name});
         if (!q.next()) {
@@ -84,6 +88,9 @@ std::optional<Catalogue::StoredStudy> Catalogue::loadStudy(const QString& name, 
         s.definition = QJsonDocument::fromJson(q.value(2).toString().toUtf8()).object();
         s.createdAt = QDateTime::fromString(q.value(3).toString(), Qt::ISODate);
         s.createdAt.setTimeSpec(Qt::UTC);
+        if (!q.value(4).isNull())
+            s.baseCaseSnapshot =
+                QJsonDocument::fromJson(q.value(4).toString().toUtf8()).object();
         QSqlQuery r = exec(m_db,
                            "SELECT run_index, parameter_values, run_case, statistics, solver_s "
                            "FROM study_runs WHERE study_id = ? ORDER BY run_index",
@@ -96,6 +103,10 @@ std::optional<Catalogue::StoredStudy> Catalogue::loadStudy(const QString& name, 
             run.runCase = QJsonDocument::fromJson(r.value(2).toString().toUtf8()).object();
             run.statistics = QJsonDocument::fromJson(r.value(3).toString().toUtf8()).object();
             run.solverSeconds = r.value(4).toDouble();
+            if (run.statistics.contains("failed")) {
+                run.error = run.statistics.value("failed").toString();
+                run.statistics = {};
+            }
             s.runs.push_back(std::move(run));
         }
         return s;

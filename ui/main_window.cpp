@@ -226,15 +226,10 @@ MainWindow::~MainWindow() {
 
 void MainWindow::connectEditor() {
     // The Study page: the open case run many times (ui/study/study_page.*); its runs open in
-    // the results window, and the case is saved before a study is stored with it.
+    // the results window. A study stores its own copy of the case: the case is saved only on Save.
     auto* study = new StudyPage;
     m_editor->addPage(study, tr("Study"));
     study->setCatalogue(m_catalogue.get());
-    connect(study, &StudyPage::saveCaseRequested, this, [this] {
-        if (m_catalogue && (m_modified || !m_catalogue->caseNames().contains(QString::fromStdString(
-                                              m_editor->currentCase().name))))
-            saveCase();
-    });
     connect(study, &StudyPage::openRun, this,
             [this](const SimulationCase& c, std::shared_ptr<const dynamics::SimulationResult> r) {
                 m_results->setRun(c, r);

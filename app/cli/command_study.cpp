@@ -1,10 +1,12 @@
 // catenaria-cli study FILE|NAME --out DIR [--jobs N] [--engine local|slurm] [--json] [--report]
-// [--db FILE]
+//                   [--allow-failures] [--db FILE]
 //                   [--partition P] [--time T] [--mem M] [--account A] [--array-limit N]
 // catenaria-cli study --status DIR [--json]
 // catenaria-cli study-task DIR --index I      (one run; what the workers and Slurm tasks run)
 // catenaria-cli study-collect DIR             (merges the table and draws the charts)
 // Parameter sweeps and Monte Carlo studies of geometry deviations (docs/study-format.md).
+// A study with failed runs says so ("n of N runs done, k failed", each failed run with its
+// reason) and exits 1, unless --allow-failures (then 0: the statistics are of the runs done).
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -34,7 +36,7 @@ int wholeNumber(const Args& a, const std::string& option, int min, int fallback)
 }  // namespace
 
 int commandStudy(int argc, char** argv) {
-    const Args a = parseArgs(argc, argv, 2, {"--json", "--report"},
+    const Args a = parseArgs(argc, argv, 2, {"--json", "--report", "--allow-failures"},
                              {"--out", "--jobs", "--engine", "--db", "--status", "--partition",
                               "--time", "--mem", "--account", "--array-limit"});
     const bool json = a.flag("--json");
@@ -105,7 +107,18 @@ int commandStudy(int argc, char** argv) {
         std::printf("Wrote %s: study.csv, study.json, plots/, runs/\n",
                     qPrintable(QDir(out).path()));
     }
-    return failed > 0 ? kExitRunFailed : kExitOk;
+    const int failedRuns = table.value("runs_failed").toInt();
+    if (failedRuns > 0 && !json)
+        std::fprintf(stderr, "%s\n",
+                     qPrintable(a.flag("--allow-failures")
+                                    ? QObject::tr("study: %n run(s) failed; their statistics are "
+                                                  "missing (--allow-failures: exit 0).",
+                                                  nullptr, failedRuns)
+                                    : QObject::tr("study: %n run(s) failed; their statistics are "
+                                                  "missing (exit 1; --allow-failures accepts a "
+                                                  "study with failed runs).",
+                                                  nullptr, failedRuns)));
+    return failedRuns > 0 && !a.flag("--allow-failures") ? kExitRunFailed : kExitOk;
 }
 
 int commandStudyTask(int argc, char** argv) {

@@ -12,6 +12,7 @@
 #include <map>
 
 #include "cli/study_dir.hpp"
+#include "db/study_runs.hpp"
 #include "study/study_plan.hpp"
 #include "study/study_statistics.hpp"
 #include "ui/study/study_limits.hpp"
@@ -27,6 +28,14 @@ QString exact(double v) {
     return std::isfinite(v) ? QString::number(v, 'g', 17) : QString();
 }
 
+// A CSV field: quoted when it holds a comma, a quote or a line break.
+QString csvField(QString v) {
+    v.replace('\n', ' ');
+    if (!v.contains(',') && !v.contains('"'))
+        return v;
+    return '"' + v.replace('"', "\"\"") + '"';
+}
+
 struct Row {
     int index = 0, point = 0, sample = 0;
     std::vector<double> values;
@@ -36,6 +45,7 @@ struct Row {
     double started = 0.0, finished = 0.0;
     // [pantograph][statistic key]
     std::vector<std::map<std::string, double>> stats;
+    QJsonObject statistics;  // as db::studyRunStatistics stored it
 };
 
 double statOf(const Row& r, int pantograph, study::Statistic s) {
@@ -92,6 +102,8 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
         r.started = res.value("started_ms").toDouble();
         r.finished = res.value("finished_ms").toDouble();
         r.speedKmh = res.value("summary").toObject().value("speed_kmh").toDouble();
+        r.statistics = QJsonObject{{"pantographs", res.value("pantographs")},
+                                   {"uplift_mm", res.value("uplift_mm")}};
         for (const auto& p : res.value("pantographs").toArray()) {
             std::map<std::string, double> m;
             const QJsonObject o = p.toObject();
@@ -124,7 +136,7 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
         for (auto st : def.statistics)
             if (study::isLineWide(st))
                 out << ',' << QString::fromStdString(study::statisticKey(st));
-        out << ",solver_s\n";
+        out << ",reason,solver_s\n";
         for (const Row& r : rows) {
             out << r.index << ',' << r.point << ',' << r.sample;
             for (double v : r.values)
@@ -137,6 +149,7 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
             for (auto st : def.statistics)
                 if (study::isLineWide(st))
                     out << ',' << exact(statOf(r, 0, st));
+            out << ',' << (r.done ? QString() : csvField(r.error));
             out << ',' << (r.done ? exact(r.solver) : QString()) << '\n';
         }
     }
@@ -158,6 +171,12 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
             ++failed;
         }
     }
+    std::vector<db::StudyRunRecord> records;
+    for (const Row& r : rows)
+        records.push_back({r.index, r.done, r.done ? QString() : r.error, r.statistics});
+    db::StudyAccount account = db::accountStudy(records, pantographs);
+    account.firstRunNumber = 0;  // as runs/NNNN and study.csv number them
+    const QString accountText = db::accountSentence(account);
     QJsonObject engine = db::readJsonObject(QDir(s.dir).filePath("engine.json"));
     if (engine.isEmpty())
         engine = QJsonObject{{"engine", "slurm"},
@@ -206,9 +225,17 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
             }
             jp.append(QJsonObject{{"pantograph", p + 1}, {"statistics", stats}});
         }
+        int pointDone = 0, pointFailed = 0;
+        for (int k = 0; k < s.samples; ++k) {
+            const Row& r = rows[static_cast<std::size_t>(pt * s.samples + k)];
+            pointDone += r.done ? 1 : 0;
+            pointFailed += !r.done && !r.error.isEmpty() ? 1 : 0;
+        }
         jpoints.append(
             QJsonObject{{"point", pt},
                         {"values", jv},
+                        {"samples_done", pointDone},
+                        {"samples_failed", pointFailed},
                         {"speed_kmh", rows[static_cast<std::size_t>(pt * s.samples)].speedKmh},
                         {"pantographs", jp}});
     }
@@ -237,7 +264,7 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
         }
         jrows.append(o);
     }
-    const QJsonObject table{{"study", s.name},
+    QJsonObject table{{"study", s.name},
                             {"description", QString::fromStdString(def.description)},
                             {"parameters", QJsonArray::fromStringList(s.parameterPaths)},
                             {"samples", s.samples},
@@ -252,6 +279,11 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
                             {"solver_s_sum_all_runs", solverSum},
                             {"points", jpoints},
                             {"rows", jrows}};
+    // n of N runs done, k failed, which failed and why, and the governing pantograph.
+    const QJsonObject aj = db::accountJson(account);
+    for (auto it = aj.begin(); it != aj.end(); ++it)
+        table[it.key()] = it.value();
+    table["percentiles_of"] = QObject::tr("the %1 runs done").arg(done);
     if (!db::writeJsonAtomically(QDir(s.dir).filePath("study.json"), table, error))
         return false;
 
@@ -286,7 +318,7 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
             }
             if (!s.parameterPaths.isEmpty()) {
                 ui::StudyChart chart;
-                chart.title = statLabel(st) + who;
+                chart.title = statLabel(st) + who + " — " + accountText;
                 chart.xLabel = parameterLabel(s.parameterPaths.front());
                 chart.yLabel = statLabel(st);
                 // One series per combination of the other parameters.
@@ -330,7 +362,11 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
                                          .arg(v[static_cast<std::size_t>(i)]));
                     h.title = statLabel(st) + who +
                               (parts.isEmpty() ? QString()
-                                               : QStringLiteral(" (") + parts.join(", ") + ")");
+                                               : QStringLiteral(" (") + parts.join(", ") + ")") +
+                              " — " +
+                              QObject::tr("%1 of %2 samples done")
+                                  .arg(perPoint[static_cast<std::size_t>(pt)].size())
+                                  .arg(s.samples);
                     h.xLabel = statLabel(st);
                     h.values = perPoint[static_cast<std::size_t>(pt)];
                     const double sp = pointSpeed(pt);
@@ -347,14 +383,17 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
         }
     }
 
-    // The summary printed by the command: per point, the median (and 5–95 %) of each statistic.
+    // The summary printed by the command: n of N runs done, k failed (and why), the governing
+    // pantograph, then per point and pantograph the median (and 5–95 %) of each statistic over
+    // the runs done.
     if (summary) {
         QString t;
         QTextStream o(&t);
-        o << QObject::tr("Study %1: %2 of %3 runs done").arg(s.name).arg(done).arg(s.runs);
-        if (failed)
-            o << QObject::tr(", %1 failed").arg(failed);
-        o << "\n";
+        o << QObject::tr("Study %1: %2").arg(s.name, accountText) << "\n";
+        for (const QString& line : db::failureLines(account))
+            o << "  " << QObject::tr("failed: %1").arg(line) << "\n";
+        if (account.governing >= 0)
+            o << "  " << db::governingSentence(account) << "\n";
         for (int pt = 0; pt < points; ++pt) {
             const QJsonObject jpt = jpoints[pt].toObject();
             QStringList head;
@@ -362,24 +401,35 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
                 head.append(QStringLiteral("%1 = %2")
                                 .arg(s.parameterPaths[i])
                                 .arg(jpt.value("values").toArray()[i].toDouble()));
-            o << "  " << (head.isEmpty() ? QObject::tr("base case") : head.join(", ")) << ":";
-            const QJsonObject stats =
-                jpt.value("pantographs").toArray()[0].toObject().value("statistics").toObject();
-            for (auto st : def.statistics) {
-                const QJsonObject so =
-                    stats.value(QString::fromStdString(study::statisticKey(st))).toObject();
-                if (!so.contains("median"))
-                    continue;
-                o << ' ' << QString::fromStdString(study::statisticKey(st)) << ' '
-                  << QString::number(so.value("median").toDouble(), 'f', 1);
-                if (s.samples > 1)
-                    o << " [" << QString::number(so.value("p5").toDouble(), 'f', 1) << "…"
-                      << QString::number(so.value("p95").toDouble(), 'f', 1) << "]";
+            const QString where = head.isEmpty() ? QObject::tr("base case") : head.join(", ");
+            const QJsonArray jp = jpt.value("pantographs").toArray();
+            for (int p = 0; p < static_cast<int>(jp.size()); ++p) {
+                o << "  " << where;
+                if (pantographs > 1)
+                    o << QObject::tr(", pantograph %1").arg(p + 1);
+                o << ":";
+                const QJsonObject stats = jp[p].toObject().value("statistics").toObject();
+                for (auto st : def.statistics) {
+                    if (study::isLineWide(st) && p > 0)
+                        continue;
+                    const QJsonObject so =
+                        stats.value(QString::fromStdString(study::statisticKey(st))).toObject();
+                    if (!so.contains("median"))
+                        continue;
+                    o << ' ' << QString::fromStdString(study::statisticKey(st)) << ' '
+                      << QString::number(so.value("median").toDouble(), 'f', 1);
+                    if (s.samples > 1)
+                        o << " [" << QString::number(so.value("p5").toDouble(), 'f', 1) << "…"
+                          << QString::number(so.value("p95").toDouble(), 'f', 1) << "]";
+                }
+                if (jpt.value("samples_done").toInt() == 0)
+                    o << ' ' << QObject::tr("no run done");
+                o << "\n";
             }
-            o << "\n";
         }
         if (s.samples > 1)
-            o << QObject::tr("  (median [5–95 %] over %1 samples; pantograph 1)\n").arg(s.samples);
+            o << QObject::tr("  (median [5–95 %] over %1 samples per point: percentiles of the runs done)\n")
+                     .arg(s.samples);
         *summary = t;
     }
     return true;

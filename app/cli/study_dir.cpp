@@ -99,13 +99,24 @@ PreparedStudy prepareStudy(const std::string& nameOrPath, const QString& dir,
             const int index = point * d.samples + sample;
             study::RealizedDeviations realized;
             const auto rc = db::studyRunCase(sr, canonical, index, &error, &realized);
-            if (!rc)
-                throw InputError(("study: " + error).toStdString());
-            const QJsonObject cj = db::caseToJson(*rc);
             QDir().mkpath(runDir(dir, index));
+            if (!rc) {
+                // A run whose case is refused is a failed run of the study, with its reason
+                // (the other runs go on): written now, kept by study-task.
+                const QJsonObject refused{{"index", index},
+                                          {"status", "failed"},
+                                          {"refused", true},
+                                          {"error", error}};
+                const QString resultPath = runFile(dir, index, "result.json");
+                if (db::readJsonObject(resultPath) != refused &&
+                    !db::writeJsonAtomically(resultPath, refused, &error))
+                    throw InputError(error.toStdString());
+                QFile::remove(runFile(dir, index, "case.json"));
+            }
+            const QJsonObject cj = rc ? db::caseToJson(*rc) : QJsonObject();
             const QByteArray content = QJsonDocument(cj).toJson(QJsonDocument::Indented);
             const QString casePath = runFile(dir, index, "case.json");
-            if (!sameFileContent(casePath, content) &&
+            if (rc && !sameFileContent(casePath, content) &&
                 !db::writeJsonAtomically(casePath, cj, &error))
                 throw InputError(error.toStdString());
             QJsonArray jv;
@@ -198,6 +209,11 @@ int runStudyTask(const QString& dir, int index) {
         std::fprintf(stderr, "run %d failed: %s\n", index, qPrintable(why));
         return code;
     };
+    if (const QJsonObject old = db::readJsonObject(resultPath); old.value("refused").toBool()) {
+        std::fprintf(stderr, "run %d failed: %s\n", index,
+                     qPrintable(old.value("error").toString()));
+        return kExitBadInput;
+    }
     const auto cr = db::readCaseFile(runFile(dir, index, "case.json"));
     if (!cr.ok())
         return fail(cr.errors.join(" "), kExitBadInput);
@@ -211,7 +227,7 @@ int runStudyTask(const QString& dir, int index) {
     } catch (const std::exception& e) {
         return fail(QString::fromUtf8(e.what()), kExitRunFailed);
     }
-    const QJsonObject statistics = db::studyRunStatistics(r);
+    const QJsonObject statistics = db::studyRunStatistics(c, r);
     result["status"] = "done";
     result["solver_s"] = r.wallSeconds;
     result["statics_s"] = r.staticsSeconds;

@@ -18,6 +18,35 @@ QString esc(const QString& s) {
     return s.toHtmlEscaped();
 }
 
+// One CSV line split into fields (a quoted field may hold commas and doubled quotes).
+QStringList csvFields(const QString& line) {
+    QStringList out;
+    QString cur;
+    bool quoted = false;
+    for (int i = 0; i < line.size(); ++i) {
+        const QChar c = line[i];
+        if (quoted) {
+            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+                cur += '"';
+                ++i;
+            } else if (c == '"') {
+                quoted = false;
+            } else {
+                cur += c;
+            }
+        } else if (c == '"') {
+            quoted = true;
+        } else if (c == ',') {
+            out << cur;
+            cur.clear();
+        } else {
+            cur += c;
+        }
+    }
+    out << cur;
+    return out;
+}
+
 // study.csv as an HTML table (numbers rounded for reading; the CSV keeps every digit).
 QString csvTable(const QString& path) {
     QFile f(path);
@@ -27,7 +56,7 @@ QString csvTable(const QString& path) {
         "<table border='1' cellspacing='0' cellpadding='1' width='100%' style='font-size:6.5pt'>";
     bool header = true;
     while (!f.atEnd()) {
-        const QStringList cells = QString::fromUtf8(f.readLine()).trimmed().split(',');
+        const QStringList cells = csvFields(QString::fromUtf8(f.readLine()).trimmed());
         html += "<tr>";
         for (const QString& c : cells) {
             bool number = false;

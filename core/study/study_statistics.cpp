@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "post/verdict.hpp"
+
 namespace catenaria::study {
 
 std::vector<Statistic> allStatistics() {
@@ -67,6 +69,79 @@ double statisticValue(const dynamics::SimulationResult& r, int pantograph, Stati
             break;
     }
     return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::vector<PantographJudgement> judgePantographs(const SimulationCase& c,
+                                                  const dynamics::SimulationResult& r) {
+    std::vector<PantographJudgement> out(r.pantographs.size());
+    for (auto& j : out)
+        j.worstRatio = std::numeric_limits<double>::quiet_NaN();
+    const post::Verdict v = post::assessRun(c, r);
+    for (const post::Check& k : v.checks) {
+        if (k.pantograph < 0 || k.pantograph >= static_cast<int>(out.size()))
+            continue;
+        const auto& t = r.pantographs[static_cast<std::size_t>(k.pantograph)].totalStats;
+        double ratio = std::numeric_limits<double>::quiet_NaN();
+        Statistic s = Statistic::Sigma;
+        switch (k.quantity) {
+            case post::Quantity::MeanForce:
+                s = Statistic::Mean;
+                break;
+            case post::Quantity::StandardDeviation:
+                s = Statistic::Sigma;
+                break;
+            case post::Quantity::StatisticalMinimum:
+                // Fm − 3σ > 0: the share 3σ / Fm of the mean the fluctuation takes.
+                s = Statistic::StatMin;
+                ratio = t.mean > 0.0 ? 3.0 * t.sigma / t.mean
+                                     : std::numeric_limits<double>::infinity();
+                break;
+            case post::Quantity::ContactLoss:
+                s = Statistic::LossPercent;
+                break;
+            default:
+                continue;  // EN 50318 ranges: judged, but not a limit to approach
+        }
+        if (k.basis == post::Basis::En50318Range)
+            continue;
+        if (std::isnan(ratio))
+            ratio = k.upper > 0.0 && std::isfinite(k.upper)
+                        ? k.value / k.upper
+                        : std::numeric_limits<double>::infinity();
+        auto& j = out[static_cast<std::size_t>(k.pantograph)];
+        j.checksFailed += k.passed() ? 0 : 1;
+        if (std::isnan(j.worstRatio) || ratio > j.worstRatio) {
+            j.worstRatio = ratio;
+            j.worst = s;
+        }
+    }
+    return out;
+}
+
+int governingPantograph(const std::vector<std::vector<double>>& ratios) {
+    int best = -1;
+    double bestRatio = -std::numeric_limits<double>::infinity();
+    int bestFailing = -1;
+    for (std::size_t p = 0; p < ratios.size(); ++p) {
+        double worst = -std::numeric_limits<double>::infinity();
+        int failing = 0;
+        bool any = false;
+        for (double x : ratios[p]) {
+            if (std::isnan(x))
+                continue;
+            any = true;
+            worst = std::max(worst, x);
+            failing += x > 1.0 ? 1 : 0;
+        }
+        if (!any)
+            continue;
+        if (best < 0 || worst > bestRatio || (worst == bestRatio && failing > bestFailing)) {
+            best = static_cast<int>(p);
+            bestRatio = worst;
+            bestFailing = failing;
+        }
+    }
+    return best;
 }
 
 double percentile(std::vector<double> v, double p) {

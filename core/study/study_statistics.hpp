@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dynamics/simulation.hpp"
+#include "model/simulation_case.hpp"
 
 namespace catenaria::study {
 
@@ -31,6 +32,24 @@ bool isLineWide(Statistic s);  // the same value for every pantograph
 
 // The value of statistic s for pantograph p (0-based) of a finished run.
 double statisticValue(const dynamics::SimulationResult& r, int pantograph, Statistic s);
+
+// How close one pantograph of a finished run comes to the limits the run's verdict judges it
+// against (post::assessRun: Fm ≤ Fm,max(v), σ ≤ 0.3·Fm, Fm − 3σ > 0, loss ≤ NQ(v)): the largest
+// ratio of a value to its limit (σ / 0.3·Fm, Fm / Fm,max, 3σ / Fm, loss / NQ), above 1 when the
+// check fails, and the statistic that gives it. NaN ratio for a pantograph that was not judged
+// (it never crossed the evaluation window).
+struct PantographJudgement {
+    int checksFailed = 0;
+    double worstRatio = 0.0;
+    Statistic worst = Statistic::Sigma;
+};
+std::vector<PantographJudgement> judgePantographs(const SimulationCase& c,
+                                                  const dynamics::SimulationResult& r);
+
+// The governing pantograph of a study (0-based): the one whose worst ratio to a limit over the
+// runs done is largest (ratios[p][run], NaN for runs not done or not judged); ties go to the
+// pantograph with more failing runs, then to the first. -1 when no pantograph was judged.
+int governingPantograph(const std::vector<std::vector<double>>& ratios);
 
 // Percentile p ∈ [0, 100] of the values, linear between order statistics (Hyndman–Fan type 7,
 // as numpy's default). NaN for an empty set.

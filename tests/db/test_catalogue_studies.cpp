@@ -8,6 +8,7 @@
 
 #include "db/case_json.hpp"
 #include "db/catalogue.hpp"
+#include "db/study_runs.hpp"
 #include "model/reference_cases.hpp"
 
 using namespace catenaria;
@@ -76,4 +77,81 @@ TEST_CASE("a study is stored with its case, read back, replaced and removed with
     REQUIRE(q.exec("SELECT count(*) FROM study_runs"));
     REQUIRE(q.next());
     CHECK(q.value(0).toInt() == 0);
+}
+
+// Issue 22: a study keeps its own copy of the case it ran (the catalogue's case untouched), and
+// its failed runs with their reasons; the account of a study says n of N done, k failed, and
+// names the governing pantograph from the runs' verdicts.
+TEST_CASE("a study stores its own copy of the case and its failed runs with their reasons",
+          "[db][study][signoff]") {
+    QTemporaryDir dir;
+    QString error;
+    auto cat = db::Catalogue::open(dir.filePath("c.sqlite"), db::Catalogue::OpenMode::Create,
+                                   &error);
+    REQUIRE(cat);
+    CHECK(cat->schemaVersion() == 7);  // 7 added the study's own copy of its case
+    const auto before = cat->loadCase("en50318-2002-250", &error);
+    REQUIRE(before);
+    auto s = sweep("with failures", 3);
+    SimulationCase edited = en50318Case(250.0);
+    edited.operation.speed = kmhToMs(290.0);  // an edit not saved in the editor
+    s.baseCaseSnapshot = db::caseToJson(edited);
+    s.runs[1].error = "the run at operation.speed_kmh = 440: speed 440 km/h is at or above the "
+                      "wave speed.";
+    s.runs[1].runCase = {};
+    REQUIRE(cat->saveStudy(s, &error));
+    const auto back = cat->loadStudy("with failures", &error);
+    REQUIRE(back);
+    REQUIRE(back->runs.size() == 3);
+    CHECK(back->runs[0].done());
+    CHECK_FALSE(back->runs[1].done());
+    CHECK(back->runs[1].error == s.runs[1].error);
+    CHECK(back->runs[1].statistics.isEmpty());
+    CHECK(back->runs[1].runCase.isEmpty());
+    CHECK(back->runs[1].solverSeconds == 0.0);
+    const auto snapshot = db::caseFromJson(back->baseCaseSnapshot);
+    REQUIRE(snapshot.ok());
+    CHECK(msToKmh(snapshot.simulationCase.operation.speed) == Approx(290.0));
+    // The catalogue's case is not the snapshot: storing a study never stores its case.
+    const auto after = cat->loadCase("en50318-2002-250", &error);
+    REQUIRE(after);
+    CHECK(after->operation.speed == before->operation.speed);
+    CHECK(msToKmh(after->operation.speed) == Approx(250.0));
+    CHECK(cat->integrityCheck(&error));
+}
+
+TEST_CASE("a study's account: runs done and failed, the failures and the governing pantograph",
+          "[db][study][signoff]") {
+    auto run = [](int index, double r1, double r2, int failing2) {
+        QJsonArray ps{QJsonObject{{"sigma_N", 30.0}, {"limit_ratio", r1},
+                                  {"limit_statistic", "sigma_N"}, {"checks_failed", 0}},
+                      QJsonObject{{"sigma_N", 42.5}, {"limit_ratio", r2},
+                                  {"limit_statistic", "sigma_N"}, {"checks_failed", failing2}}};
+        return db::StudyRunRecord{index, true, {}, QJsonObject{{"pantographs", ps}}};
+    };
+    std::vector<db::StudyRunRecord> runs{run(0, 0.85, 1.19, 1),
+                                         {1, false, "design needs a compressive dropper force", {}},
+                                         run(2, 0.80, 0.95, 0),
+                                         {3, false, {}, {}}};  // not run
+    const db::StudyAccount a = db::accountStudy(runs, 2);
+    CHECK(a.runs == 4);
+    CHECK(a.done == 2);
+    CHECK(a.failed == 1);
+    CHECK(a.notRun() == 1);
+    CHECK(a.governing == 1);
+    CHECK(a.pantographs[1].worstRun == 0);
+    CHECK(a.pantographs[1].runsFailing == 1);
+    CHECK(a.pantographs[0].worstRatio == Approx(0.85));
+    CHECK(db::accountSentence(a) == "2 of 4 runs done, 1 failed, 1 not run");
+    CHECK(db::failureLines(a) ==
+          QStringList{"run 2: design needs a compressive dropper force"});
+    CHECK(db::governingSentence(a) ==
+          "governing pantograph: 2 (σ at 119 % of its limit in run 1; its verdict fails in 1 "
+          "of 2 runs done)");
+    const QJsonObject j = db::accountJson(a);
+    CHECK(j["runs_failed"].toInt() == 1);
+    CHECK(j["governing_pantograph"].toInt() == 2);
+    CHECK(j["failed_runs"].toArray()[0].toObject()["run"].toInt() == 2);
+    CHECK(j["pantograph_verdicts"].toArray().size() == 2);
+    CHECK(j["summary"].toString().startsWith("2 of 4 runs done, 1 failed"));
 }

@@ -23,6 +23,7 @@
 #include "study/study_statistics.hpp"
 #include "ui/core_text.hpp"
 #include "ui/editor/editor_widgets.hpp"
+#include "ui/language.hpp"
 #include "ui/study/study_limits.hpp"
 #include "ui/study/study_plots.hpp"
 
@@ -65,11 +66,26 @@ const Shown kStatistics[] = {
     {study::Statistic::UpliftMm, QT_TRANSLATE_NOOP("catenaria::ui::StudyPage", "uplift [mm]")},
 };
 
-double statisticOf(const StudyRunOutcome& o, study::Statistic s) {
+double statisticOf(const StudyRunOutcome& o, study::Statistic s, int pantograph) {
     const QString key = QString::fromStdString(study::statisticKey(s));
     if (study::isLineWide(s))
         return o.statistics.value(key).toDouble();
-    return o.statistics.value("pantographs").toArray().at(0).toObject().value(key).toDouble();
+    return o.statistics.value("pantographs")
+        .toArray()
+        .at(pantograph)
+        .toObject()
+        .value(key)
+        .toDouble(std::nan(""));
+}
+
+// The pantograph's worst ratio to a limit in this run (value / limit), NaN when not judged.
+double limitRatioOf(const StudyRunOutcome& o, int pantograph) {
+    const QJsonValue v = o.statistics.value("pantographs")
+                             .toArray()
+                             .at(pantograph)
+                             .toObject()
+                             .value("limit_ratio");
+    return v.isDouble() ? v.toDouble() : std::nan("");
 }
 
 QDoubleSpinBox* spin(double lo, double hi, int decimals, const QString& suffix, const char* name,
@@ -186,13 +202,22 @@ StudyPage::StudyPage(QWidget* parent) : EditorPage(parent) {
     for (const Shown& s : kStatistics)
         m_statistic->addItem(tr(s.label));
     bottom->addRow(tr("Chart"), m_statistic);
+    m_pantograph = new QComboBox;
+    m_pantograph->setObjectName("studyPantograph");
+    m_pantograph->setToolTip(
+        tr("The pantograph whose statistics the chart and the table show. Every pantograph "
+           "is judged; the governing one (closest to or beyond a limit) is named in the "
+           "summary and shown when the study ends."));
+    fillPantographs(1);
+    bottom->addRow(tr("Pantograph"), m_pantograph);
     form->addLayout(bottom);
     auto* buttons = new QHBoxLayout;
     m_run = new QPushButton(tr("Run study"));
     m_run->setObjectName("runStudy");
     m_run->setToolTip(
-        tr("Runs every case of the study on all cores, then stores the study in "
-           "the catalogue with the case (the case is saved first)."));
+        tr("Runs every case of the study on all cores with the case as it is in the editor "
+           "(unsaved edits included), then stores the study in the catalogue with its own "
+           "copy of that case; the catalogue's case changes only on Save."));
     m_cancel = new QPushButton(tr("Cancel"));
     m_cancel->setObjectName("cancelStudy");
     m_cancel->setEnabled(false);
@@ -210,6 +235,14 @@ StudyPage::StudyPage(QWidget* parent) : EditorPage(parent) {
     m_status->setObjectName("studyStatus");
     m_status->setWordWrap(true);
     form->addWidget(m_status);
+    m_summary = new QLabel;
+    m_summary->setObjectName("studySummary");
+    m_summary->setWordWrap(true);
+    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_summary->setToolTip(
+        tr("How many runs of the study are done and how many failed (with why), and the "
+           "governing pantograph: the statistics and percentiles are of the runs done only."));
+    form->addWidget(m_summary);
     auto* stored = new QHBoxLayout;
     m_stored = new QComboBox;
     m_stored->setObjectName("storedStudies");
@@ -234,8 +267,8 @@ StudyPage::StudyPage(QWidget* parent) : EditorPage(parent) {
     m_table->verticalHeader()->hide();  // the run number is the first column
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setToolTip(
-        tr("One row per run (statistics of pantograph 1). Double-click a run to "
-           "open it in the results window."));
+        tr("One row per run, statistics of the pantograph chosen above; a failed run "
+           "says why in its status. Double-click a run to open it in the results window."));
     split->addWidget(m_chart);
     split->addWidget(m_table);
     outer->addWidget(split, 1);
@@ -244,6 +277,11 @@ StudyPage::StudyPage(QWidget* parent) : EditorPage(parent) {
     connect(m_run, &QPushButton::clicked, this, [this] { runStudy(); });
     connect(m_cancel, &QPushButton::clicked, this, &StudyPage::cancelStudy);
     connect(m_statistic, &QComboBox::currentIndexChanged, this, &StudyPage::drawChart);
+    connect(m_pantograph, &QComboBox::currentIndexChanged, this, [this] {
+        if (m_pantograph->signalsBlocked())
+            return;
+        showRuns();
+    });
     connect(m_openStored, &QPushButton::clicked, this,
             [this] { showStoredStudy(m_stored->currentText()); });
     connect(m_table, &QTableWidget::cellDoubleClicked, this,
@@ -321,7 +359,9 @@ bool StudyPage::runStudy() {
         m_status->setText(tr("There is no case to study."));
         return false;
     }
-    m_study = db::studyFromJson(studyJson());
+    m_definition = studyJson();
+    m_study = db::studyFromJson(m_definition);
+    m_ranCase = m_case;  // what the study runs and stores: the editor's case, not the catalogue's
     QString error;
     if (m_study.ok() && !m_runner.start(m_case, m_study, &error)) {
         m_status->setText(tr("The study cannot start: %1").arg(error));
@@ -335,6 +375,7 @@ bool StudyPage::runStudy() {
     for (const auto& p : m_study.definition.parameters)
         m_paths << QString::fromStdString(p.path);
     m_runs = m_runner.outcomes();
+    fillPantographs(static_cast<int>(m_ranCase.train.size()));
     showRuns();
     m_run->setEnabled(false);
     m_cancel->setEnabled(true);
@@ -352,40 +393,40 @@ void StudyPage::finished() {
     m_runs = m_runner.outcomes();
     m_run->setEnabled(true);
     m_cancel->setEnabled(false);
-    int done = 0;
-    QString firstError;
-    for (const auto& o : m_runs) {
-        done += o.ok;
-        if (!o.ok && firstError.isEmpty())
-            firstError = tr("run %1: %2").arg(o.index + 1).arg(o.error);
-    }
     showRuns();
+    // The governing pantograph is the one shown first.
+    if (m_account.governing >= 0)
+        m_pantograph->setCurrentIndex(m_account.governing);
+    const QString account = db::accountSentence(m_account);
     if (m_runner.cancelled()) {
-        m_status->setText(tr("Cancelled: %1 of %2 runs finished; nothing was stored.")
-                              .arg(done)
-                              .arg(m_runs.size()));
+        m_status->setText(tr("Cancelled: %1; nothing was stored.").arg(account));
         emit studyFinished();
         return;
     }
     QString stored;
     if (m_catalogue && !m_catalogue->isReadOnly()) {
-        emit saveCaseRequested();
         db::Catalogue::StoredStudy s;
         s.name = QString::fromStdString(m_study.definition.name);
-        s.baseCase = QString::fromStdString(m_case.name);
-        s.definition = studyJson();
-        for (const auto& o : m_runs)
-            if (o.ok)
-                s.runs.push_back(
-                    {o.index, o.values, db::caseToJson(o.runCase), o.statistics, o.solverSeconds});
+        s.baseCase = QString::fromStdString(m_ranCase.name);
+        s.definition = m_definition;
+        s.baseCaseSnapshot = db::caseToJson(m_ranCase);
+        for (const auto& o : m_runs) {
+            db::Catalogue::StudyRun r{o.index, o.values, {}, o.statistics, o.solverSeconds, {}};
+            if (!o.runCase.catenaries.empty())  // empty: the run's case was refused
+                r.runCase = db::caseToJson(o.runCase);
+            if (!o.ok)
+                r.error = o.error.isEmpty() ? tr("not run.") : o.error;
+            s.runs.push_back(std::move(r));
+        }
         QString error;
         stored = m_catalogue->saveStudy(s, &error)
-                     ? tr("Stored in the catalogue as \"%1\".").arg(s.name)
+                     ? tr("Stored in the catalogue as \"%1\" with its own copy of the case; the "
+                          "catalogue's case is unchanged.")
+                           .arg(s.name)
                      : tr("Not stored: %1").arg(error);
         refreshStored();
     }
-    m_status->setText(
-        tr("%1 of %2 runs done. %3 %4").arg(done).arg(m_runs.size()).arg(stored, firstError));
+    m_status->setText(tr("%1. %2").arg(account, stored));
     emit studyFinished();
 }
 
@@ -393,45 +434,123 @@ QString StudyPage::status() const {
     return m_status->text();
 }
 
+QString StudyPage::summary() const {
+    return m_summary->text();
+}
+
+int StudyPage::shownPantograph() const {
+    return std::max(0, m_pantograph->currentIndex());
+}
+
+void StudyPage::fillPantographs(int count) {
+    count = std::max(1, count);
+    const int keep = m_pantograph->currentIndex();
+    QSignalBlocker block(m_pantograph);
+    m_pantograph->clear();
+    for (int p = 0; p < count; ++p)
+        m_pantograph->addItem(
+            p == m_account.governing && count > 1
+                ? tr("Pantograph %1 (governing)").arg(p + 1)
+                : tr("Pantograph %1").arg(p + 1));
+    m_pantograph->setCurrentIndex(keep >= 0 && keep < count ? keep : 0);
+    m_pantograph->setEnabled(count > 1);
+}
+
+void StudyPage::showSummary() {
+    QStringList lines;
+    QString head = db::accountSentence(m_account);
+    if (m_runner.busy())
+        head = tr("running: %1").arg(head);
+    if (m_account.done > 0 && (m_paths.isEmpty() || m_account.failed > 0))
+        head += tr("; statistics and percentiles of the %n run(s) done", nullptr, m_account.done);
+    lines << head + ".";
+    const QString governing = db::governingSentence(m_account);
+    if (!governing.isEmpty())
+        lines << governing.left(1).toUpper() + governing.mid(1) + ".";
+    const QStringList failures = db::failureLines(m_account);
+    constexpr int kListed = 8;
+    if (!failures.isEmpty())
+        lines << tr("Failed runs:");
+    for (int i = 0; i < failures.size() && i < kListed; ++i)
+        lines << QStringLiteral("  • ") + failures[i];
+    if (failures.size() > kListed)
+        lines << tr("  … and %n more (see the table).", nullptr,
+                    static_cast<int>(failures.size()) - kListed);
+    m_summary->setText(lines.join('\n'));
+}
+
 void StudyPage::showRuns() {
+    std::vector<db::StudyRunRecord> records;
+    for (const auto& o : m_runs)
+        records.push_back({o.index, o.ok, o.ok ? QString() : o.error, o.statistics});
+    int pantographs = static_cast<int>(m_ranCase.train.size());
+    for (const auto& o : m_runs)
+        if (o.ok) {
+            pantographs = static_cast<int>(o.runCase.train.size());
+            break;
+        }
+    pantographs = std::max(1, pantographs);
+    m_account = db::accountStudy(records, pantographs);
+    fillPantographs(pantographs);
+    const int p = shownPantograph();
     QStringList headers{tr("run")};
-    for (const QString& p : m_paths)
-        headers << parameterLabel(p);
+    for (const QString& path : m_paths)
+        headers << parameterLabel(path);
     if (m_paths.isEmpty())
         headers << tr("sample");
-    for (const Shown& s : kStatistics)
-        headers << tr(s.label);
-    headers << tr("status");
+    for (const Shown& st : kStatistics)
+        headers << tr(st.label);
+    headers << tr("use of the limit [%]") << tr("status");
     m_table->clear();
     m_table->setColumnCount(static_cast<int>(headers.size()));
     m_table->setHorizontalHeaderLabels(headers);
+    m_table->horizontalHeaderItem(static_cast<int>(headers.size()) - 2)
+        ->setToolTip(tr("The largest ratio of a statistic of this pantograph to its limit in "
+                        "the run (σ / 0.3·Fm, Fm / Fm,max, 3σ / Fm, contact loss / NQ), in %: "
+                        "above 100 % the run's verdict fails."));
     m_table->setRowCount(static_cast<int>(m_runs.size()));
     for (int r = 0; r < static_cast<int>(m_runs.size()); ++r) {
         const StudyRunOutcome& o = m_runs[static_cast<std::size_t>(r)];
         int c = 0;
-        auto put = [&](const QString& text) {
+        auto put = [&](const QString& text, Qt::Alignment align = Qt::AlignRight) {
             auto* it = new QTableWidgetItem(text);
-            it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            it->setTextAlignment(align | Qt::AlignVCenter);
             m_table->setItem(r, c++, it);
+            return it;
         };
         put(QString::number(o.index + 1));
         for (double v : o.values)
-            put(QString::number(v));
+            put(localNumber(v));
         if (m_paths.isEmpty())
             put(QString::number(o.sample + 1));
-        for (const Shown& s : kStatistics)
-            put(o.ok ? QString::number(statisticOf(o, s.statistic), 'f',
-                                       s.statistic == study::Statistic::LossPercent ? 3 : 2)
+        for (const Shown& st : kStatistics)
+            put(o.ok ? localNumber(statisticOf(o, st.statistic, p),
+                                   st.statistic == study::Statistic::LossPercent ? 3 : 2)
                      : QString());
-        put(o.ok ? tr("done") : o.error.isEmpty() ? tr("running…") : o.error);
+        const double ratio = o.ok ? limitRatioOf(o, p) : std::nan("");
+        put(std::isfinite(ratio) ? localNumber(ratio * 100.0, 1) : QString());
+        QTableWidgetItem* status =
+            put(o.ok ? (std::isfinite(ratio) && ratio > 1.0 ? tr("done, verdict fails")
+                                                            : tr("done"))
+                : o.error.isEmpty() ? tr("running…")
+                                    : tr("failed: %1").arg(o.error),
+                Qt::AlignLeft);
+        status->setToolTip(status->text());
     }
     m_table->resizeColumnsToContents();
+    showSummary();
     drawChart();
 }
 
 void StudyPage::drawChart() {
     const int si = std::max(0, m_statistic->currentIndex());
     const Shown& shown = kStatistics[si];
+    const int p = shownPantograph();
+    // Whose statistic, and of how many runs: "σ [N], pantograph 2".
+    const QString what = study::isLineWide(shown.statistic) || m_pantograph->count() < 2
+                             ? tr(shown.label)
+                             : tr("%1, pantograph %2").arg(tr(shown.label)).arg(p + 1);
+    const QString account = db::accountSentence(m_account);
     std::vector<const StudyRunOutcome*> done;
     for (const auto& o : m_runs)
         if (o.ok)
@@ -446,7 +565,8 @@ void StudyPage::drawChart() {
     if (!m_paths.isEmpty()) {
         // One point per swept value (samples 1 without deviations).
         StudyChart chart;
-        chart.title = tr("%1 against %2").arg(tr(shown.label), parameterLabel(m_paths.front()));
+        chart.title = tr("%1 against %2 (%3)")
+                          .arg(what, parameterLabel(m_paths.front()), account);
         chart.xLabel = parameterLabel(m_paths.front());
         chart.yLabel = tr(shown.label);
         StudySeries s;
@@ -456,22 +576,24 @@ void StudyPage::drawChart() {
                 s.x.push_back(o->values.front());
                 s.values.emplace_back();
                 speeds.push_back(speedOf(*o));
-                means.push_back(statisticOf(*o, study::Statistic::Mean));
+                means.push_back(statisticOf(*o, study::Statistic::Mean, p));
             }
-            s.values.back().push_back(statisticOf(*o, shown.statistic));
+            s.values.back().push_back(statisticOf(*o, shown.statistic, p));
         }
         chart.series.push_back(s);
         chart.limits = statisticLimits(shown.statistic, s.x, speeds, means);
         drawStudyChart(*m_chart, chart);
     } else {
         StudyHistogram h;
-        h.title =
-            tr("%1 over %n sample(s)", nullptr, static_cast<int>(done.size())).arg(tr(shown.label));
+        h.title = tr("%1 over the %2 samples done (%3)")
+                      .arg(what)
+                      .arg(static_cast<int>(done.size()))
+                      .arg(account);
         h.xLabel = tr(shown.label);
         double mean = 0.0;
         for (const auto* o : done) {
-            h.values.push_back(statisticOf(*o, shown.statistic));
-            mean += statisticOf(*o, study::Statistic::Mean) / static_cast<double>(done.size());
+            h.values.push_back(statisticOf(*o, shown.statistic, p));
+            mean += statisticOf(*o, study::Statistic::Mean, p) / static_cast<double>(done.size());
         }
         h.limits = statisticLimits(shown.statistic, {0.0}, {speedOf(*done.front())}, {mean});
         drawStudyHistogram(*m_chart, h);
@@ -488,6 +610,7 @@ bool StudyPage::showStoredStudy(const QString& name) {
         m_status->setText(error);
         return false;
     }
+    m_definition = s->definition;
     m_study = db::studyFromJson(s->definition);
     m_paths.clear();
     for (const auto& p : m_study.definition.parameters)
@@ -498,15 +621,27 @@ bool StudyPage::showStoredStudy(const QString& name) {
         o.index = r.index;
         o.values = r.values;
         o.sample = r.values.empty() ? r.index : 0;
-        const auto cr = db::caseFromJson(r.runCase);
-        o.runCase = cr.simulationCase;
         o.statistics = r.statistics;
         o.solverSeconds = r.solverSeconds;
+        if (!r.done()) {
+            o.error = r.error;
+            if (!r.runCase.isEmpty())
+                o.runCase = db::caseFromJson(r.runCase).simulationCase;
+            m_runs.push_back(std::move(o));
+            continue;
+        }
+        const auto cr = db::caseFromJson(r.runCase);
+        o.runCase = cr.simulationCase;
         o.ok = cr.ok();
         if (!cr.ok())
             o.error = cr.errors.join(" ");
         m_runs.push_back(std::move(o));
     }
+    // The case the study ran (its own copy; older studies: the case of its first run).
+    m_ranCase = m_case;
+    if (!s->baseCaseSnapshot.isEmpty())
+        if (const auto b = db::caseFromJson(s->baseCaseSnapshot); b.ok())
+            m_ranCase = b.simulationCase;
     showRuns();
     m_status->setText(
         tr("Stored study \"%1\" of %2 (%n run(s)).", nullptr, static_cast<int>(s->runs.size()))

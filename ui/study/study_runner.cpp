@@ -52,15 +52,16 @@ bool StudyRunner::start(const SimulationCase& base, const db::StudyReadResult& s
     for (int i = 0; i < n; ++i) {
         QString e;
         const auto rc = db::studyRunCase(study, canonical, i, &e);
-        if (!rc) {
-            *error = e;
-            return false;
-        }
         const study::RunSpec spec = study::runSpec(study.definition, i);
-        runs[static_cast<std::size_t>(i)].index = i;
-        runs[static_cast<std::size_t>(i)].values = spec.values;
-        runs[static_cast<std::size_t>(i)].sample = spec.sample;
-        runs[static_cast<std::size_t>(i)].runCase = *rc;
+        StudyRunOutcome& o = runs[static_cast<std::size_t>(i)];
+        o.index = i;
+        o.values = spec.values;
+        o.sample = spec.sample;
+        // A run whose case is refused fails with its reason; the others still run.
+        if (rc)
+            o.runCase = *rc;
+        else
+            o.error = coreText(e.toStdString());
     }
     m_outcomes = runs;
     m_cancel = false;
@@ -68,7 +69,7 @@ bool StudyRunner::start(const SimulationCase& base, const db::StudyReadResult& s
     dynamics::setTimedFactorChoice(false);  // the same result whatever the thread count
     auto flag = m_cancelFlag;
     m_watcher.setFuture(QtConcurrent::mapped(std::move(runs), [flag](StudyRunOutcome o) {
-        if (*flag)
+        if (*flag || !o.error.isEmpty())
             return o;
         try {
             auto r = std::make_shared<dynamics::SimulationResult>(dynamics::runSimulation(
@@ -77,7 +78,7 @@ bool StudyRunner::start(const SimulationCase& base, const db::StudyReadResult& s
                 o.error = StudyRunner::tr("not run: the study was cancelled.");
                 return o;
             }
-            o.statistics = db::studyRunStatistics(*r);
+            o.statistics = db::studyRunStatistics(o.runCase, *r);
             o.solverSeconds = r->wallSeconds;
             o.result = std::move(r);
             o.ok = true;

@@ -1,5 +1,6 @@
 // Runs a study in the background of the GUI: every run's case is made first (db/study_runs, as
-// the command line makes them, so a run is refused the same way), then the runs go on the
+// the command line makes them, so a run is refused the same way: a refused run is a failed run
+// with its reason, the others still run), then the runs go on the
 // global thread pool (one per core), each a plain runSimulation. Progress after every finished
 // run; cancel stops the runs going (their progress callback returns false) and skips the rest.
 // Results are identical whatever the number of threads (the banded factor choice is fixed, as
@@ -36,7 +37,7 @@ class StudyRunner : public QObject {
     explicit StudyRunner(QObject* parent = nullptr);
     ~StudyRunner() override;
     // Makes every run's case and starts the runs. False with *error (one sentence) when the
-    // study cannot be expanded (then nothing runs).
+    // study cannot be expanded (a path the case does not have: then nothing runs).
     bool start(const SimulationCase& base, const db::StudyReadResult& study, QString* error);
     void cancel();
     bool busy() const { return m_watcher.isRunning(); }

@@ -1,0 +1,208 @@
+// Issue 22 on the sign-off line (tests/cases/signoff-12span-2panto.json: 12 spans, two
+// pantographs 200 m apart): the Study page through its widgets. A speed sweep 200, 320, 440 km/h
+// whose last value is at the contact wire's wave speed (438 km/h), so that run is refused:
+//  - every pantograph has its statistics (the selector shows either; the governing one, found
+//    here again from the criteria σ ≤ 0.3·Fm, Fm ≤ Fm,max(v), loss ≤ NQ(v), is named and shown);
+//  - nothing is silent: "2 of 3 runs done, 1 failed" in the summary and the chart title, the
+//    failed run with its reason in the summary and the table, and all of it stored;
+//  - the study runs the editor's case with its unsaved edits and stores its own copy of it: the
+//    catalogue's case is not changed and the editor still has unsaved edits.
+// Screenshots signoff_study_pantographs.png, signoff_study_failed.png.
+#include <qcustomplot.h>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QEventLoop>
+#include <QJsonArray>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "db/case_json.hpp"
+#include "db/catalogue.hpp"
+#include "post/verdict.hpp"
+#include "ui/editor/case_editor.hpp"
+#include "ui/find_child.hpp"
+#include "ui/main_window.hpp"
+#include "ui/study/study_page.hpp"
+#include "ui/ui_test_support.hpp"
+
+using namespace catenaria;
+
+namespace {
+
+using test::child;
+
+bool waitForStudy(ui::StudyPage& page, int timeoutMs = 600000) {
+    if (!page.busy())
+        return true;
+    QEventLoop loop;
+    QObject::connect(&page, &ui::StudyPage::studyFinished, &loop, &QEventLoop::quit);
+    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
+    loop.exec();
+    return !page.busy();
+}
+
+QString chartTitle(QCustomPlot& plot) {
+    auto* t = qobject_cast<QCPTextElement*>(plot.plotLayout()->element(0, 0));
+    return t ? t->text() : QString();
+}
+
+double stat(const ui::StudyRunOutcome& o, int pantograph, const char* key) {
+    return o.statistics["pantographs"].toArray()[pantograph].toObject()[key].toDouble();
+}
+
+int column(QTableWidget& t, const QString& header) {
+    for (int c = 0; c < t.columnCount(); ++c)
+        if (t.horizontalHeaderItem(c)->text() == header)
+            return c;
+    FAIL("no column " << header.toStdString());
+    return -1;
+}
+
+}  // namespace
+
+TEST_CASE("the Study page on the two-pantograph sign-off line: every pantograph, failures said, "
+          "the case not stored",
+          "[ui][study][signoff]") {
+    test::application();
+    QTemporaryDir dir;
+    ui::MainWindow w(dir.filePath("catalogue.sqlite"));
+    w.resize(1500, 950);
+    w.show();
+    QString error;
+    const auto fixture =
+        db::readCaseFile(QStringLiteral(CATENARIA_SOURCE_DIR) + "/tests/cases/signoff-12span-2panto.json");
+    INFO(fixture.errors.join(" ").toStdString());
+    REQUIRE(fixture.ok());
+    const SimulationCase line = fixture.simulationCase;
+    REQUIRE(line.train.size() == 2);
+    REQUIRE(w.catalogue()->saveCase(line, &error));
+    const QString name = QString::fromStdString(line.name);
+    REQUIRE(w.openCase(name));
+    const int casesBefore = static_cast<int>(w.catalogue()->caseNames().size());
+
+    // Unsaved edits: a coarser mesh and step so the study takes seconds.
+    w.editor()->tabs()->setCurrentIndex(4);
+    child<QDoubleSpinBox>(w, "elementLength")->setValue(1.0);
+    child<QDoubleSpinBox>(w, "timeStep")->setValue(1.0);
+    REQUIRE(w.isModified());
+    const double editedElement = w.editor()->currentCase().solver.maxElementLength;
+    REQUIRE(editedElement == Approx(1.0));
+    REQUIRE(editedElement != line.solver.maxElementLength);
+
+    ui::StudyPage* page = w.findChild<ui::StudyPage*>();
+    REQUIRE(page);
+    for (int t = 0; t < w.editor()->tabs()->count(); ++t)
+        if (w.editor()->tabs()->widget(t) == page)
+            w.editor()->tabs()->setCurrentIndex(t);
+    child<QLineEdit>(w, "studyName")->setText("speed to the wave speed");
+    child<QComboBox>(w, "studyMode")->setCurrentIndex(0);
+    child<QComboBox>(w, "studyParameter")->setCurrentIndex(0);  // speed
+    child<QDoubleSpinBox>(w, "studyFrom")->setValue(200);
+    child<QDoubleSpinBox>(w, "studyTo")->setValue(440);
+    child<QDoubleSpinBox>(w, "studyStep")->setValue(120);
+    child<QPushButton>(w, "runStudy")->click();
+    REQUIRE(waitForStudy(*page));
+    INFO(page->status().toStdString());
+    INFO(page->summary().toStdString());
+    REQUIRE(page->runs().size() == 3);
+    const auto& runs = page->runs();
+    REQUIRE(runs[0].ok);
+    REQUIRE(runs[1].ok);
+    REQUIRE_FALSE(runs[2].ok);
+    CHECK(runs[2].error.contains("440"));
+    CHECK(runs[2].error.contains("wave speed"));
+    // The runs are of the editor's case, unsaved mesh included.
+    CHECK(runs[0].runCase.solver.maxElementLength == Approx(1.0));
+
+    // Every pantograph has its statistics; the governing one, found again from the criteria.
+    double worst[2] = {-1.0, -1.0};
+    for (int r = 0; r < 2; ++r) {
+        REQUIRE(runs[r].statistics["pantographs"].toArray().size() == 2);
+        const double v = msToKmh(runs[r].runCase.operation.speed);
+        for (int p = 0; p < 2; ++p) {
+            const double fm = stat(runs[r], p, "mean_N"), sigma = stat(runs[r], p, "sigma_N");
+            CHECK(sigma > 0.0);
+            worst[p] = std::max({worst[p], sigma / (0.3 * fm),
+                                 fm / post::en50367MaxMeanForceAc(v),
+                                 stat(runs[r], p, "loss_percent") / post::tsiArcingLimitAc(v)});
+        }
+    }
+    CHECK(stat(runs[0], 0, "sigma_N") != stat(runs[0], 1, "sigma_N"));
+    const int governing = worst[1] > worst[0] ? 1 : 0;
+    CHECK(page->account().governing == governing);
+    auto* selector = child<QComboBox>(w, "studyPantograph");
+    REQUIRE(selector->count() == 2);
+    CHECK(selector->isEnabled());
+    CHECK(selector->currentIndex() == governing);
+    CHECK(selector->currentText().contains("(governing)"));
+    CHECK(page->summary().contains(
+        QStringLiteral("Governing pantograph: %1 (").arg(governing + 1)));
+
+    // Nothing silent: n of N done, k failed, the failed run with its reason.
+    CHECK(page->account().done == 2);
+    CHECK(page->account().failed == 1);
+    CHECK(page->summary().startsWith("2 of 3 runs done, 1 failed"));
+    CHECK(page->summary().contains("run 3: "));
+    CHECK(page->summary().contains("wave speed"));
+    CHECK(page->status().startsWith("2 of 3 runs done, 1 failed"));
+    auto* chart = child<QCustomPlot>(w, "studyChart");
+    CHECK(chartTitle(*chart).contains("2 of 3 runs done, 1 failed"));
+    CHECK(chartTitle(*chart).contains(QStringLiteral("pantograph %1").arg(governing + 1)));
+    auto* table = child<QTableWidget>(w, "studyTable");
+    REQUIRE(table->rowCount() == 3);
+    const int statusColumn = table->columnCount() - 1;
+    CHECK(table->item(2, statusColumn)->text().startsWith("failed: "));
+    CHECK(table->item(2, statusColumn)->text().contains("wave speed"));
+
+    // The table follows the selector: σ of either pantograph.
+    const int sigmaColumn = column(*table, "σ [N]");
+    for (int p : {1 - governing, governing}) {
+        selector->setCurrentIndex(p);
+        CHECK(table->item(0, sigmaColumn)->text().toDouble() ==
+              Approx(stat(runs[0], p, "sigma_N")).margin(0.006));
+        CHECK(chartTitle(*chart).contains(QStringLiteral("pantograph %1").arg(p + 1)));
+    }
+    QApplication::processEvents();
+    test::saveScreenshot(w, "signoff_study_pantographs");
+
+    // Stored: the study with its own copy of the edited case and its failed run; the catalogue's
+    // case is the one saved before (0.5 m mesh), no case was added, the edits are still unsaved.
+    const auto stored = w.catalogue()->loadStudy("speed to the wave speed", &error);
+    INFO(error.toStdString());
+    REQUIRE(stored);
+    REQUIRE(stored->runs.size() == 3);
+    CHECK(stored->runs[0].done());
+    CHECK(stored->runs[1].done());
+    CHECK_FALSE(stored->runs[2].done());
+    CHECK(stored->runs[2].error == runs[2].error);
+    CHECK(stored->runs[0].statistics["pantographs"].toArray().size() == 2);
+    const auto snapshot = db::caseFromJson(stored->baseCaseSnapshot);
+    REQUIRE(snapshot.ok());
+    CHECK(snapshot.simulationCase.solver.maxElementLength == Approx(1.0));
+    CHECK(snapshot.simulationCase.train.size() == 2);
+    const auto inCatalogue = w.catalogue()->loadCase(name, &error);
+    REQUIRE(inCatalogue);
+    CHECK(inCatalogue->solver.maxElementLength == Approx(line.solver.maxElementLength));
+    CHECK(static_cast<int>(w.catalogue()->caseNames().size()) == casesBefore);
+    CHECK(w.isModified());
+
+    // Reopened from the catalogue: the same account, the failed run still said.
+    child<QComboBox>(w, "storedStudies")->setCurrentText("speed to the wave speed");
+    child<QPushButton>(w, "showStoredStudy")->click();
+    REQUIRE(page->runs().size() == 3);
+    CHECK_FALSE(page->runs()[2].ok);
+    CHECK(page->account().failed == 1);
+    CHECK(page->account().governing == governing);
+    CHECK(page->summary().startsWith("2 of 3 runs done, 1 failed"));
+    CHECK(page->summary().contains("wave speed"));
+    CHECK(table->item(2, statusColumn)->text().contains("wave speed"));
+    table->selectRow(2);
+    QApplication::processEvents();
+    test::saveScreenshot(w, "signoff_study_failed");
+}
