@@ -34,8 +34,9 @@ bool Catalogue::saveStudy(const StoredStudy& study, QString* error) {
              "INSERT INTO studies (name, case_id, definition, solver_version, base_case_json) "
              "VALUES (?, ?, ?, ?, ?)",
              {study.name, caseId, sql::compactJson(study.definition), QString(kVersionString),
-              study.baseCaseSnapshot.isEmpty() ? QVariant()
-                                               : QVariant(sql::compactJson(study.baseCaseSnapshot))});
+              study.baseCaseSnapshot.isEmpty()
+                  ? QVariant()
+                  : QVariant(sql::compactJson(study.baseCaseSnapshot))});
         const QVariant studyId = scalar(m_db, "SELECT last_insert_rowid()");
         for (const StudyRun& r : study.runs) {
             QJsonArray values;
@@ -89,8 +90,7 @@ std::optional<Catalogue::StoredStudy> Catalogue::loadStudy(const QString& name, 
         s.createdAt = QDateTime::fromString(q.value(3).toString(), Qt::ISODate);
         s.createdAt.setTimeSpec(Qt::UTC);
         if (!q.value(4).isNull())
-            s.baseCaseSnapshot =
-                QJsonDocument::fromJson(q.value(4).toString().toUtf8()).object();
+            s.baseCaseSnapshot = QJsonDocument::fromJson(q.value(4).toString().toUtf8()).object();
         QSqlQuery r = exec(m_db,
                            "SELECT run_index, parameter_values, run_case, statistics, solver_s "
                            "FROM study_runs WHERE study_id = ? ORDER BY run_index",

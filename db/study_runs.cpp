@@ -127,7 +127,7 @@ QString limitedQuantityWords(const QString& key) {
     if (key == "mean_N")
         return QObject::tr("Fm");
     if (key == "stat_min_N")
-        return QObject::tr("3σ against Fm");
+        return QObject::tr("Fm − 3σ");
     if (key == "loss_percent")
         return QObject::tr("contact loss");
     return QObject::tr("σ");
@@ -137,8 +137,9 @@ QString governingSentence(const StudyAccount& a) {
     if (a.governing < 0)
         return {};
     const auto& p = a.pantographs[static_cast<std::size_t>(a.governing)];
-    return QObject::tr("governing pantograph: %1 (%2 at %3 % of its limit in run %4; its verdict "
-                       "fails in %5 of %6 runs done)")
+    return QObject::tr(
+               "governing pantograph: %1 (%2 at %3 % of its limit in run %4; its verdict "
+               "fails in %5 of %6 runs done)")
         .arg(a.governing + 1)
         .arg(limitedQuantityWords(p.worstStatistic))
         .arg(static_cast<int>(std::lround(p.worstRatio * 100.0)))

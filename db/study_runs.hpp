@@ -71,7 +71,7 @@ QStringList failureLines(const StudyAccount& a);
 //  "pantograph_verdicts": [{"pantograph", "worst_limit_ratio", "worst_statistic", "worst_run",
 //  "runs_failing_verdict"}], "summary"}; runs numbered from firstRunNumber, pantographs from 1.
 QJsonObject accountJson(const StudyAccount& a);
-// The words of the limit a statistic key is judged against ("σ", "Fm", "Fm − 3σ", "contact loss").
+// The words of the quantity a statistic key judges ("σ", "Fm", "Fm − 3σ", "contact loss").
 QString limitedQuantityWords(const QString& statisticKey);
 
 }  // namespace catenaria::db

@@ -265,20 +265,20 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
         jrows.append(o);
     }
     QJsonObject table{{"study", s.name},
-                            {"description", QString::fromStdString(def.description)},
-                            {"parameters", QJsonArray::fromStringList(s.parameterPaths)},
-                            {"samples", s.samples},
-                            {"seed", static_cast<double>(def.seed)},
-                            {"runs", s.runs},
-                            {"runs_done", done},
-                            {"runs_failed", failed},
-                            {"engine", engine},
-                            {"wall_s", wall},
-                            {"solver_s_sum", passSolver},
-                            {"wall_over_solver_sum", passSolver > 0 ? wall / passSolver : 0.0},
-                            {"solver_s_sum_all_runs", solverSum},
-                            {"points", jpoints},
-                            {"rows", jrows}};
+                      {"description", QString::fromStdString(def.description)},
+                      {"parameters", QJsonArray::fromStringList(s.parameterPaths)},
+                      {"samples", s.samples},
+                      {"seed", static_cast<double>(def.seed)},
+                      {"runs", s.runs},
+                      {"runs_done", done},
+                      {"runs_failed", failed},
+                      {"engine", engine},
+                      {"wall_s", wall},
+                      {"solver_s_sum", passSolver},
+                      {"wall_over_solver_sum", passSolver > 0 ? wall / passSolver : 0.0},
+                      {"solver_s_sum_all_runs", solverSum},
+                      {"points", jpoints},
+                      {"rows", jrows}};
     // n of N runs done, k failed, which failed and why, and the governing pantograph.
     const QJsonObject aj = db::accountJson(account);
     for (auto it = aj.begin(); it != aj.end(); ++it)
@@ -428,7 +428,9 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
             }
         }
         if (s.samples > 1)
-            o << QObject::tr("  (median [5–95 %] over %1 samples per point: percentiles of the runs done)\n")
+            o << QObject::tr(
+                     "  (median [5–95 %] over %1 samples per point: percentiles of the runs "
+                     "done)\n")
                      .arg(s.samples);
         *summary = t;
     }

@@ -103,10 +103,8 @@ PreparedStudy prepareStudy(const std::string& nameOrPath, const QString& dir,
             if (!rc) {
                 // A run whose case is refused is a failed run of the study, with its reason
                 // (the other runs go on): written now, kept by study-task.
-                const QJsonObject refused{{"index", index},
-                                          {"status", "failed"},
-                                          {"refused", true},
-                                          {"error", error}};
+                const QJsonObject refused{
+                    {"index", index}, {"status", "failed"}, {"refused", true}, {"error", error}};
                 const QString resultPath = runFile(dir, index, "result.json");
                 if (db::readJsonObject(resultPath) != refused &&
                     !db::writeJsonAtomically(resultPath, refused, &error))

@@ -93,8 +93,8 @@ std::vector<PantographJudgement> judgePantographs(const SimulationCase& c,
             case post::Quantity::StatisticalMinimum:
                 // Fm − 3σ > 0: the share 3σ / Fm of the mean the fluctuation takes.
                 s = Statistic::StatMin;
-                ratio = t.mean > 0.0 ? 3.0 * t.sigma / t.mean
-                                     : std::numeric_limits<double>::infinity();
+                ratio =
+                    t.mean > 0.0 ? 3.0 * t.sigma / t.mean : std::numeric_limits<double>::infinity();
                 break;
             case post::Quantity::ContactLoss:
                 s = Statistic::LossPercent;

@@ -4054,6 +4054,46 @@ sus resultados aparecerán aquí.</translation>
         <translation>no se ha podido leer o escribir el catálogo (error de SQLite %1)</translation>
     </message>
     <message>
+        <source>%1 of %2 runs done, %3 failed</source>
+        <translation>%1 de %2 cálculos hechos, %3 fallidos</translation>
+    </message>
+    <message>
+        <source>, %1 not run</source>
+        <translation>, %1 sin calcular</translation>
+    </message>
+    <message>
+        <source>Fm</source>
+        <translation>Fm</translation>
+    </message>
+    <message>
+        <source>Fm − 3σ</source>
+        <translation>Fm − 3σ</translation>
+    </message>
+    <message>
+        <source>contact loss</source>
+        <translation>pérdida de contacto</translation>
+    </message>
+    <message>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <source>governing pantograph: %1 (%2 at %3 % of its limit in run %4; its verdict fails in %5 of %6 runs done)</source>
+        <translation>pantógrafo determinante: %1 (%2 al %3 % de su límite en el cálculo %4; su veredicto falla en %5 de %6 cálculos hechos)</translation>
+    </message>
+    <message>
+        <source>run %1: %2</source>
+        <translation>cálculo %1: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>study: %n run(s) failed; their statistics are missing (--allow-failures: exit 0).</source>
+        <translation><numerusform>study: %n cálculo falló; faltan sus estadísticas (--allow-failures: salida 0).</numerusform><numerusform>study: %n cálculos fallaron; faltan sus estadísticas (--allow-failures: salida 0).</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>study: %n run(s) failed; their statistics are missing (exit 1; --allow-failures accepts a study with failed runs).</source>
+        <translation><numerusform>study: %n cálculo falló; faltan sus estadísticas (salida 1; --allow-failures acepta un estudio con cálculos fallidos).</numerusform><numerusform>study: %n cálculos fallaron; faltan sus estadísticas (salida 1; --allow-failures acepta un estudio con cálculos fallidos).</numerusform></translation>
+    </message>
+    <message>
         <source>Mean contact force Fm (N)</source>
         <translation>Fuerza de contacto media Fm (N)</translation>
     </message>
@@ -4090,25 +4130,37 @@ sus resultados aparecerán aquí.</translation>
         <translation>%1: no se puede escribir.</translation>
     </message>
     <message>
+        <source>the %1 runs done</source>
+        <translation>los %1 cálculos hechos</translation>
+    </message>
+    <message>
         <source>, pantograph %1</source>
         <translation>, pantógrafo %1</translation>
     </message>
     <message>
-        <source>Study %1: %2 of %3 runs done</source>
-        <translation>Estudio %1: %2 de %3 cálculos hechos</translation>
+        <source>%1 of %2 samples done</source>
+        <translation>%1 de %2 muestras hechas</translation>
     </message>
     <message>
-        <source>, %1 failed</source>
-        <translation>, %1 fallidos</translation>
+        <source>Study %1: %2</source>
+        <translation>Estudio %1: %2</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>fallido: %1</translation>
     </message>
     <message>
         <source>base case</source>
         <translation>caso base</translation>
     </message>
     <message>
-        <source>  (median [5–95 %] over %1 samples; pantograph 1)
+        <source>no run done</source>
+        <translation>ningún cálculo hecho</translation>
+    </message>
+    <message>
+        <source>  (median [5–95 %] over %1 samples per point: percentiles of the runs done)
 </source>
-        <translation>  (mediana [5–95 %] sobre %1 muestras; pantógrafo 1)
+        <translation>  (mediana [5–95 %] sobre %1 muestras por punto: percentiles de los cálculos hechos)
 </translation>
     </message>
     <message>
@@ -5206,12 +5258,20 @@ de la Y</translation>
         <translation>Gráfico</translation>
     </message>
     <message>
+        <source>The pantograph whose statistics the chart and the table show. Every pantograph is judged; the governing one (closest to or beyond a limit) is named in the summary and shown when the study ends.</source>
+        <translation>El pantógrafo cuyas estadísticas muestran el gráfico y la tabla. Se juzga cada pantógrafo; el determinante (el más cercano a un límite o más allá) se nombra en el resumen y se muestra al terminar el estudio.</translation>
+    </message>
+    <message>
+        <source>Pantograph</source>
+        <translation>Pantógrafo</translation>
+    </message>
+    <message>
         <source>Run study</source>
         <translation>Calcular el estudio</translation>
     </message>
     <message>
-        <source>Runs every case of the study on all cores, then stores the study in the catalogue with the case (the case is saved first).</source>
-        <translation>Calcula cada caso del estudio en todos los núcleos y guarda después el estudio en el catálogo con el caso (el caso se guarda antes).</translation>
+        <source>Runs every case of the study on all cores with the case as it is in the editor (unsaved edits included), then stores the study in the catalogue with its own copy of that case; the catalogue&apos;s case changes only on Save.</source>
+        <translation>Calcula cada caso del estudio en todos los núcleos con el caso tal como está en el editor (con los cambios sin guardar) y guarda el estudio en el catálogo con su propia copia de ese caso; el caso del catálogo solo cambia al Guardar.</translation>
     </message>
     <message>
         <source>Cancel</source>
@@ -5224,6 +5284,10 @@ de la Y</translation>
     <message>
         <source>%v of %m runs</source>
         <translation>%v de %m cálculos</translation>
+    </message>
+    <message>
+        <source>How many runs of the study are done and how many failed (with why), and the governing pantograph: the statistics and percentiles are of the runs done only.</source>
+        <translation>Cuántos cálculos del estudio están hechos y cuántos fallaron (y por qué), y el pantógrafo determinante: las estadísticas y los percentiles son solo de los cálculos hechos.</translation>
     </message>
     <message>
         <source>Studies of this case stored in the catalogue.</source>
@@ -5242,8 +5306,8 @@ de la Y</translation>
         <translation>Estudios guardados</translation>
     </message>
     <message>
-        <source>One row per run (statistics of pantograph 1). Double-click a run to open it in the results window.</source>
-        <translation>Una fila por cálculo (estadísticas del pantógrafo 1). Doble clic en un cálculo para abrirlo en la ventana de resultados.</translation>
+        <source>One row per run, statistics of the pantograph chosen above; a failed run says why in its status. Double-click a run to open it in the results window.</source>
+        <translation>Una fila por cálculo, estadísticas del pantógrafo elegido arriba; un cálculo fallido dice por qué en su estado. Doble clic en un cálculo para abrirlo en la ventana de resultados.</translation>
     </message>
     <message>
         <source>%1, study</source>
@@ -5266,24 +5330,48 @@ de la Y</translation>
         <translation>Cancelando…</translation>
     </message>
     <message>
-        <source>run %1: %2</source>
-        <translation>cálculo %1: %2</translation>
+        <source>Cancelled: %1; nothing was stored.</source>
+        <translation>Cancelado: %1; no se guardó nada.</translation>
     </message>
     <message>
-        <source>Cancelled: %1 of %2 runs finished; nothing was stored.</source>
-        <translation>Cancelado: %1 de %2 cálculos terminados; no se ha guardado nada.</translation>
+        <source>not run.</source>
+        <translation>sin calcular.</translation>
     </message>
     <message>
-        <source>Stored in the catalogue as &quot;%1&quot;.</source>
-        <translation>Guardado en el catálogo como "%1".</translation>
+        <source>Stored in the catalogue as &quot;%1&quot; with its own copy of the case; the catalogue&apos;s case is unchanged.</source>
+        <translation>Guardado en el catálogo como «%1» con su propia copia del caso; el caso del catálogo no ha cambiado.</translation>
     </message>
     <message>
         <source>Not stored: %1</source>
         <translation>No guardado: %1</translation>
     </message>
     <message>
-        <source>%1 of %2 runs done. %3 %4</source>
-        <translation>%1 de %2 cálculos hechos. %3 %4</translation>
+        <source>%1. %2</source>
+        <translation>%1. %2</translation>
+    </message>
+    <message>
+        <source>Pantograph %1 (governing)</source>
+        <translation>Pantógrafo %1 (determinante)</translation>
+    </message>
+    <message>
+        <source>Pantograph %1</source>
+        <translation>Pantógrafo %1</translation>
+    </message>
+    <message>
+        <source>running: %1</source>
+        <translation>en curso: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>; statistics and percentiles of the %n run(s) done</source>
+        <translation><numerusform>; estadísticas y percentiles del cálculo hecho</numerusform><numerusform>; estadísticas y percentiles de los %n cálculos hechos</numerusform></translation>
+    </message>
+    <message>
+        <source>Failed runs:</source>
+        <translation>Cálculos fallidos:</translation>
+    </message>
+    <message numerus="yes">
+        <source>  … and %n more (see the table).</source>
+        <translation><numerusform>  … y %n más (véase la tabla).</numerusform><numerusform>  … y %n más (véase la tabla).</numerusform></translation>
     </message>
     <message>
         <source>run</source>
@@ -5294,8 +5382,20 @@ de la Y</translation>
         <translation>muestra</translation>
     </message>
     <message>
+        <source>use of the limit [%]</source>
+        <translation>uso del límite [%]</translation>
+    </message>
+    <message>
         <source>status</source>
         <translation>estado</translation>
+    </message>
+    <message>
+        <source>The largest ratio of a statistic of this pantograph to its limit in the run (σ / 0.3·Fm, Fm / Fm,max, 3σ / Fm, contact loss / NQ), in %: above 100 % the run&apos;s verdict fails.</source>
+        <translation>La mayor razón entre una estadística de este pantógrafo y su límite en el cálculo (σ / 0,3·Fm, Fm / Fm,máx, 3σ / Fm, pérdida de contacto / NQ), en %: por encima del 100 % el veredicto del cálculo falla.</translation>
+    </message>
+    <message>
+        <source>done, verdict fails</source>
+        <translation>hecho, el veredicto falla</translation>
     </message>
     <message>
         <source>done</source>
@@ -5306,12 +5406,20 @@ de la Y</translation>
         <translation>calculando…</translation>
     </message>
     <message>
-        <source>%1 against %2</source>
-        <translation>%1 frente a %2</translation>
+        <source>failed: %1</source>
+        <translation>fallido: %1</translation>
     </message>
-    <message numerus="yes">
-        <source>%1 over %n sample(s)</source>
-        <translation><numerusform>%1 sobre %n muestra</numerusform><numerusform>%1 sobre %n muestras</numerusform></translation>
+    <message>
+        <source>%1, pantograph %2</source>
+        <translation>%1, pantógrafo %2</translation>
+    </message>
+    <message>
+        <source>%1 against %2 (%3)</source>
+        <translation>%1 frente a %2 (%3)</translation>
+    </message>
+    <message>
+        <source>%1 over the %2 samples done (%3)</source>
+        <translation>%1 sobre las %2 muestras hechas (%3)</translation>
     </message>
     <message numerus="yes">
         <source>Stored study &quot;%1&quot; of %2 (%n run(s)).</source>

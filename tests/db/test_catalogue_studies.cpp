@@ -86,8 +86,8 @@ TEST_CASE("a study stores its own copy of the case and its failed runs with thei
           "[db][study][signoff]") {
     QTemporaryDir dir;
     QString error;
-    auto cat = db::Catalogue::open(dir.filePath("c.sqlite"), db::Catalogue::OpenMode::Create,
-                                   &error);
+    auto cat =
+        db::Catalogue::open(dir.filePath("c.sqlite"), db::Catalogue::OpenMode::Create, &error);
     REQUIRE(cat);
     CHECK(cat->schemaVersion() == 7);  // 7 added the study's own copy of its case
     const auto before = cat->loadCase("en50318-2002-250", &error);
@@ -96,8 +96,9 @@ TEST_CASE("a study stores its own copy of the case and its failed runs with thei
     SimulationCase edited = en50318Case(250.0);
     edited.operation.speed = kmhToMs(290.0);  // an edit not saved in the editor
     s.baseCaseSnapshot = db::caseToJson(edited);
-    s.runs[1].error = "the run at operation.speed_kmh = 440: speed 440 km/h is at or above the "
-                      "wave speed.";
+    s.runs[1].error =
+        "the run at operation.speed_kmh = 440: speed 440 km/h is at or above the "
+        "wave speed.";
     s.runs[1].runCase = {};
     REQUIRE(cat->saveStudy(s, &error));
     const auto back = cat->loadStudy("with failures", &error);
@@ -123,10 +124,14 @@ TEST_CASE("a study stores its own copy of the case and its failed runs with thei
 TEST_CASE("a study's account: runs done and failed, the failures and the governing pantograph",
           "[db][study][signoff]") {
     auto run = [](int index, double r1, double r2, int failing2) {
-        QJsonArray ps{QJsonObject{{"sigma_N", 30.0}, {"limit_ratio", r1},
-                                  {"limit_statistic", "sigma_N"}, {"checks_failed", 0}},
-                      QJsonObject{{"sigma_N", 42.5}, {"limit_ratio", r2},
-                                  {"limit_statistic", "sigma_N"}, {"checks_failed", failing2}}};
+        QJsonArray ps{QJsonObject{{"sigma_N", 30.0},
+                                  {"limit_ratio", r1},
+                                  {"limit_statistic", "sigma_N"},
+                                  {"checks_failed", 0}},
+                      QJsonObject{{"sigma_N", 42.5},
+                                  {"limit_ratio", r2},
+                                  {"limit_statistic", "sigma_N"},
+                                  {"checks_failed", failing2}}};
         return db::StudyRunRecord{index, true, {}, QJsonObject{{"pantographs", ps}}};
     };
     std::vector<db::StudyRunRecord> runs{run(0, 0.85, 1.19, 1),
@@ -143,8 +148,7 @@ TEST_CASE("a study's account: runs done and failed, the failures and the governi
     CHECK(a.pantographs[1].runsFailing == 1);
     CHECK(a.pantographs[0].worstRatio == Approx(0.85));
     CHECK(db::accountSentence(a) == "2 of 4 runs done, 1 failed, 1 not run");
-    CHECK(db::failureLines(a) ==
-          QStringList{"run 2: design needs a compressive dropper force"});
+    CHECK(db::failureLines(a) == QStringList{"run 2: design needs a compressive dropper force"});
     CHECK(db::governingSentence(a) ==
           "governing pantograph: 2 (σ at 119 % of its limit in run 1; its verdict fails in 1 "
           "of 2 runs done)");

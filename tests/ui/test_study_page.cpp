@@ -67,7 +67,7 @@ TEST_CASE("a speed sweep and a Monte Carlo study from the Study page, stored and
     w.show();
     REQUIRE(w.openCase("en50318-2002-250"));
     // A coarse mesh and step so the study takes seconds (the sweep's logic does not depend on
-    // them); the case is saved with them before the study is stored.
+    // them): unsaved edits, which the study runs and stores in its own copy of the case.
     w.editor()->tabs()->setCurrentIndex(4);
     child<QDoubleSpinBox>(w, "elementLength")->setValue(1.0);
     child<QDoubleSpinBox>(w, "timeStep")->setValue(1.0);
@@ -111,9 +111,9 @@ TEST_CASE("a speed sweep and a Monte Carlo study from the Study page, stored and
         alone.solver.snapshotRate = 0.0;
         dynamics::setTimedFactorChoice(false);
         const auto r = dynamics::runSimulation(alone);
-        INFO(QJsonDocument(db::studyRunStatistics(r)).toJson().toStdString());
+        INFO(QJsonDocument(db::studyRunStatistics(alone, r)).toJson().toStdString());
         INFO(QJsonDocument(page->runs()[2].statistics).toJson().toStdString());
-        CHECK(db::studyRunStatistics(r) == page->runs()[2].statistics);
+        CHECK(db::studyRunStatistics(alone, r) == page->runs()[2].statistics);
     }
     auto* table = child<QTableWidget>(w, "studyTable");
     CHECK(table->rowCount() == 3);
@@ -121,8 +121,15 @@ TEST_CASE("a speed sweep and a Monte Carlo study from the Study page, stored and
     CHECK(table->item(1, 1)->text() == "240");
     QApplication::processEvents();
     test::saveScreenshot(w, "study_speed_sweep");
-    // Stored with the case; the case itself was saved first.
+    // Stored with the case, which itself was not saved: the catalogue's case keeps its mesh.
     CHECK(w.catalogue()->studyNames("en50318-2002-250") == QStringList{"speed sweep"});
+    CHECK(w.isModified());
+    {
+        QString e;
+        const auto c = w.catalogue()->loadCase("en50318-2002-250", &e);
+        REQUIRE(c);
+        CHECK(c->solver.maxElementLength != Approx(1.0));
+    }
     CHECK(storedRuns(*w.catalogue(), "speed sweep") == 3);
     CHECK(child<QComboBox>(w, "storedStudies")->currentText() == "speed sweep");
 

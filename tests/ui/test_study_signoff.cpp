@@ -66,17 +66,18 @@ int column(QTableWidget& t, const QString& header) {
 
 }  // namespace
 
-TEST_CASE("the Study page on the two-pantograph sign-off line: every pantograph, failures said, "
-          "the case not stored",
-          "[ui][study][signoff]") {
+TEST_CASE(
+    "the Study page on the two-pantograph sign-off line: every pantograph, failures said, "
+    "the case not stored",
+    "[ui][study][signoff]") {
     test::application();
     QTemporaryDir dir;
     ui::MainWindow w(dir.filePath("catalogue.sqlite"));
     w.resize(1500, 950);
     w.show();
     QString error;
-    const auto fixture =
-        db::readCaseFile(QStringLiteral(CATENARIA_SOURCE_DIR) + "/tests/cases/signoff-12span-2panto.json");
+    const auto fixture = db::readCaseFile(QStringLiteral(CATENARIA_SOURCE_DIR) +
+                                          "/tests/cases/signoff-12span-2panto.json");
     INFO(fixture.errors.join(" ").toStdString());
     REQUIRE(fixture.ok());
     const SimulationCase line = fixture.simulationCase;
@@ -128,8 +129,7 @@ TEST_CASE("the Study page on the two-pantograph sign-off line: every pantograph,
         for (int p = 0; p < 2; ++p) {
             const double fm = stat(runs[r], p, "mean_N"), sigma = stat(runs[r], p, "sigma_N");
             CHECK(sigma > 0.0);
-            worst[p] = std::max({worst[p], sigma / (0.3 * fm),
-                                 fm / post::en50367MaxMeanForceAc(v),
+            worst[p] = std::max({worst[p], sigma / (0.3 * fm), fm / post::en50367MaxMeanForceAc(v),
                                  stat(runs[r], p, "loss_percent") / post::tsiArcingLimitAc(v)});
         }
     }
@@ -141,8 +141,8 @@ TEST_CASE("the Study page on the two-pantograph sign-off line: every pantograph,
     CHECK(selector->isEnabled());
     CHECK(selector->currentIndex() == governing);
     CHECK(selector->currentText().contains("(governing)"));
-    CHECK(page->summary().contains(
-        QStringLiteral("Governing pantograph: %1 (").arg(governing + 1)));
+    CHECK(
+        page->summary().contains(QStringLiteral("Governing pantograph: %1 (").arg(governing + 1)));
 
     // Nothing silent: n of N done, k failed, the failed run with its reason.
     CHECK(page->account().done == 2);

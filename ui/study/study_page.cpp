@@ -80,11 +80,8 @@ double statisticOf(const StudyRunOutcome& o, study::Statistic s, int pantograph)
 
 // The pantograph's worst ratio to a limit in this run (value / limit), NaN when not judged.
 double limitRatioOf(const StudyRunOutcome& o, int pantograph) {
-    const QJsonValue v = o.statistics.value("pantographs")
-                             .toArray()
-                             .at(pantograph)
-                             .toObject()
-                             .value("limit_ratio");
+    const QJsonValue v =
+        o.statistics.value("pantographs").toArray().at(pantograph).toObject().value("limit_ratio");
     return v.isDouble() ? v.toDouble() : std::nan("");
 }
 
@@ -448,10 +445,9 @@ void StudyPage::fillPantographs(int count) {
     QSignalBlocker block(m_pantograph);
     m_pantograph->clear();
     for (int p = 0; p < count; ++p)
-        m_pantograph->addItem(
-            p == m_account.governing && count > 1
-                ? tr("Pantograph %1 (governing)").arg(p + 1)
-                : tr("Pantograph %1").arg(p + 1));
+        m_pantograph->addItem(p == m_account.governing && count > 1
+                                  ? tr("Pantograph %1 (governing)").arg(p + 1)
+                                  : tr("Pantograph %1").arg(p + 1));
     m_pantograph->setCurrentIndex(keep >= 0 && keep < count ? keep : 0);
     m_pantograph->setEnabled(count > 1);
 }
@@ -529,12 +525,11 @@ void StudyPage::showRuns() {
                      : QString());
         const double ratio = o.ok ? limitRatioOf(o, p) : std::nan("");
         put(std::isfinite(ratio) ? localNumber(ratio * 100.0, 1) : QString());
-        QTableWidgetItem* status =
-            put(o.ok ? (std::isfinite(ratio) && ratio > 1.0 ? tr("done, verdict fails")
-                                                            : tr("done"))
-                : o.error.isEmpty() ? tr("running…")
-                                    : tr("failed: %1").arg(o.error),
-                Qt::AlignLeft);
+        QTableWidgetItem* status = put(
+            o.ok ? (std::isfinite(ratio) && ratio > 1.0 ? tr("done, verdict fails") : tr("done"))
+            : o.error.isEmpty() ? tr("running…")
+                                : tr("failed: %1").arg(o.error),
+            Qt::AlignLeft);
         status->setToolTip(status->text());
     }
     m_table->resizeColumnsToContents();
@@ -565,8 +560,7 @@ void StudyPage::drawChart() {
     if (!m_paths.isEmpty()) {
         // One point per swept value (samples 1 without deviations).
         StudyChart chart;
-        chart.title = tr("%1 against %2 (%3)")
-                          .arg(what, parameterLabel(m_paths.front()), account);
+        chart.title = tr("%1 against %2 (%3)").arg(what, parameterLabel(m_paths.front()), account);
         chart.xLabel = parameterLabel(m_paths.front());
         chart.yLabel = tr(shown.label);
         StudySeries s;

@@ -8,9 +8,9 @@
 // their reasons; the chart and histogram titles repeat it. The study runs the editor's case as
 // it is (unsaved edits included) and is stored in the catalogue with its own copy of that case:
 // the catalogue's case changes only on Save. A stored study reopens with its table and chart;
-// a run opens in the results window (recomputed from its stored case when not in memory). The study itself is a study file
-// (docs/study-format.md) read by the one study reader, so the GUI and `catenaria-cli study`
-// accept and expand it the same way.
+// a run opens in the results window (recomputed from its stored case when not in memory). The study
+// itself is a study file (docs/study-format.md) read by the one study reader, so the GUI and
+// `catenaria-cli study` accept and expand it the same way.
 #pragma once
 
 #include <QJsonObject>
@@ -60,7 +60,7 @@ class StudyPage : public EditorPage {
     // The pantograph (0-based) whose statistics the chart and the table show.
     int shownPantograph() const;
 
-  signals:    // A run to show in the results window.
+  signals:  // A run to show in the results window.
     void openRun(const catenaria::SimulationCase& c,
                  std::shared_ptr<const catenaria::dynamics::SimulationResult> r);
     void studyFinished();
