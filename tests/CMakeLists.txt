@@ -78,6 +78,15 @@ if(NOT CATENARIA_CORE_ONLY)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/app/study_test.cmake)
   set_tests_properties(app_study PROPERTIES LABELS "app;study"
                        ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/app_study/xdg")
+  # Issue 22: a study with a failed run on the two-pantograph sign-off line (exit codes,
+  # --allow-failures, "k failed", every pantograph and the governing one).
+  add_test(NAME app_study_failures
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:catenaria-cli>
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/app_study_failures
+                   -DSIGNOFF_CASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/signoff-12span-2panto.json
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/app/study_failures_test.cmake)
+  set_tests_properties(app_study_failures PROPERTIES LABELS "app;study;signoff"
+                       ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/app_study_failures/xdg")
   add_test(NAME app_study_slurm
            COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:catenaria-cli>
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/app_study_slurm

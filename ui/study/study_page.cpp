@@ -478,7 +478,7 @@ void StudyPage::showSummary() {
 void StudyPage::showRuns() {
     std::vector<db::StudyRunRecord> records;
     for (const auto& o : m_runs)
-        records.push_back({o.index, o.ok, o.ok ? QString() : o.error, o.statistics});
+        records.push_back({o.index, o.ok, o.ok || o.cancelled ? QString() : o.error, o.statistics});
     int pantographs = static_cast<int>(m_ranCase.train.size());
     for (const auto& o : m_runs)
         if (o.ok) {
@@ -528,6 +528,7 @@ void StudyPage::showRuns() {
         QTableWidgetItem* status = put(
             o.ok ? (std::isfinite(ratio) && ratio > 1.0 ? tr("done, verdict fails") : tr("done"))
             : o.error.isEmpty() ? tr("running…")
+            : o.cancelled       ? o.error
                                 : tr("failed: %1").arg(o.error),
             Qt::AlignLeft);
         status->setToolTip(status->text());

@@ -21,8 +21,10 @@ StudyRunner::StudyRunner(QObject* parent) : QObject(parent) {
     });
     connect(&m_watcher, &QFutureWatcher<StudyRunOutcome>::finished, this, [this] {
         for (auto& o : m_outcomes)
-            if (!o.ok && o.error.isEmpty())
+            if (!o.ok && (o.error.isEmpty() || o.cancelled)) {
                 o.error = tr("not run: the study was cancelled.");
+                o.cancelled = true;
+            }
         emit finished();
     });
 }
@@ -76,6 +78,7 @@ bool StudyRunner::start(const SimulationCase& base, const db::StudyReadResult& s
                 o.runCase, [flag](const dynamics::Progress&) { return !*flag; }));
             if (r->status == dynamics::SimulationResult::Status::Cancelled) {
                 o.error = StudyRunner::tr("not run: the study was cancelled.");
+                o.cancelled = true;
                 return o;
             }
             o.statistics = db::studyRunStatistics(o.runCase, *r);
@@ -83,6 +86,7 @@ bool StudyRunner::start(const SimulationCase& base, const db::StudyReadResult& s
             o.result = std::move(r);
             o.ok = true;
         } catch (const std::exception& e) {
+            o.cancelled = *flag;
             o.error = *flag ? StudyRunner::tr("not run: the study was cancelled.")
                             : coreText(std::string(e.what()));
         }

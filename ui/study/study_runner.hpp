@@ -26,6 +26,7 @@ struct StudyRunOutcome {
     SimulationCase runCase;
     bool ok = false;
     QString error;           // one sentence when the run failed or was cancelled
+    bool cancelled = false;  // not run: the study was cancelled (not a failure of the run)
     QJsonObject statistics;  // db::studyRunStatistics
     double solverSeconds = 0.0;
     std::shared_ptr<const dynamics::SimulationResult> result;
