@@ -1,6 +1,8 @@
 #include "db/study_runs.hpp"
 
 #include <QJsonArray>
+#include <QObject>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 

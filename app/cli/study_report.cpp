@@ -4,12 +4,14 @@
 #include <QFile>
 #include <QFont>
 #include <QImage>
+#include <QJsonArray>
 #include <QPageSize>
 #include <QPdfWriter>
 #include <QTextDocument>
 #include <QUrl>
 
 #include "catenaria/version.hpp"
+#include "db/study_json.hpp"
 
 namespace catenaria::cli {
 namespace {
@@ -93,6 +95,21 @@ int writeStudyReport(const PreparedStudy& s, const QString& summary, QString* er
                     .arg(s.samples)
                     .arg(QString::fromLatin1(kVersionString))) +
             "</p>";
+    // What the statistics are of, before any of them: n of N runs done, k failed (each with
+    // its reason), and the governing pantograph.
+    const QJsonObject table = db::readJsonObject(dir.filePath("study.json"));
+    html += "<p><b>" + esc(table.value("summary").toString()) + "</b></p>";
+    const QJsonArray failed = table.value("failed_runs").toArray();
+    if (!failed.isEmpty()) {
+        html += "<p>" + esc(QObject::tr("Failed runs (not in the statistics):")) + "</p><ul>";
+        for (const auto& f : failed)
+            html += "<li>" +
+                    esc(QObject::tr("run %1: %2")
+                            .arg(f.toObject().value("run").toInt())
+                            .arg(f.toObject().value("reason").toString())) +
+                    "</li>";
+        html += "</ul>";
+    }
     html += "<h2>" + esc(QObject::tr("Summary")) +
             "</h2><p style='font-family:monospace; font-size:7pt; white-space:pre-wrap'>" +
             esc(summary) + "</p>";

@@ -4172,6 +4172,10 @@ sus resultados aparecerán aquí.</translation>
         <translation>Caso base: %1. Cálculos: %2 (%3 muestra(s) por punto del parámetro). Catenaria %4.</translation>
     </message>
     <message>
+        <source>Failed runs (not in the statistics):</source>
+        <translation>Cálculos fallidos (no están en las estadísticas):</translation>
+    </message>
+    <message>
         <source>Summary</source>
         <translation>Resumen</translation>
     </message>
