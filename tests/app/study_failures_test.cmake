@@ -38,9 +38,12 @@ if(NOT csv MATCHES "\n1,1,0,440,failed,,[^\n]*wave speed")
 endif()
 
 # --allow-failures: the same account, exit 0; --json gives every pantograph and the governing.
-run_cli(0 out study ${WORK_DIR}/wave.json --out ${WORK_DIR}/wave --jobs 1 --allow-failures --json)
-string(REGEX REPLACE "^[^{]*" "" json "${out}")   # the progress lines before the JSON
-string(REGEX REPLACE "}[^}]*$" "}" json "${json}")
+execute_process(COMMAND ${CLI} study ${WORK_DIR}/wave.json --out ${WORK_DIR}/wave --jobs 1
+                        --allow-failures --json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE json ERROR_VARIABLE err WORKING_DIRECTORY ${WORK_DIR})
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "study --allow-failures --json: exit ${rc}\n${json}\n${err}")
+endif()
 string(JSON runs GET "${json}" runs)
 string(JSON done GET "${json}" runs_done)
 string(JSON failed GET "${json}" runs_failed)
