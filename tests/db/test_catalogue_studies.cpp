@@ -29,7 +29,8 @@ db::Catalogue::StoredStudy sweep(const QString& name, int runs) {
              db::caseToJson(c),
              QJsonObject{{"pantographs", QJsonArray{QJsonObject{{"sigma_N", 30.0 + i}}}},
                          {"uplift_mm", 50.0}},
-             1.5});
+             1.5,
+             {}});
     }
     return s;
 }
