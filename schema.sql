@@ -248,9 +248,10 @@ CREATE TABLE studies (
   case_id INTEGER NOT NULL REFERENCES cases(id) ON DELETE CASCADE,
   definition TEXT NOT NULL,  -- JSON object, a study file
   created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')),
-  solver_version TEXT NOT NULL,
-  base_case_json TEXT        -- JSON object, the case as the study ran it
-) STRICT;
+  -- base_case_json (schema 7, added by ALTER TABLE, hence the layout): JSON object, the case
+  -- as the study ran it
+  solver_version TEXT NOT NULL
+, base_case_json TEXT) STRICT;
 
 CREATE TABLE study_runs (
   study_id INTEGER NOT NULL REFERENCES studies(id) ON DELETE CASCADE,
