@@ -346,6 +346,10 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
                 }
                 for (auto& [k, g] : groups)
                     chart.series.push_back(g);
+                for (const Row& r : rows)
+                    if (!r.done && !r.error.isEmpty() && !r.values.empty())
+                        chart.failedX.push_back(r.values.front());
+                chart.failedLabel = QObject::tr("failed run");
                 chart.limits = statisticLimits(st, lx, lspeed, lmean);
                 if (!ui::saveStudyChart(chart, QDir(plots).filePath(key + suffix + ".png"), 1000,
                                         600, error))

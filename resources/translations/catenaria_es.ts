@@ -4138,6 +4138,10 @@ sus resultados aparecerán aquí.</translation>
         <translation>, pantógrafo %1</translation>
     </message>
     <message>
+        <source>failed run</source>
+        <translation>cálculo fallido</translation>
+    </message>
+    <message>
         <source>%1 of %2 samples done</source>
         <translation>%1 de %2 muestras hechas</translation>
     </message>
@@ -5420,6 +5424,10 @@ de la Y</translation>
     <message>
         <source>%1 against %2 (%3)</source>
         <translation>%1 frente a %2 (%3)</translation>
+    </message>
+    <message>
+        <source>failed run (see the summary)</source>
+        <translation>cálculo fallido (véase el resumen)</translation>
     </message>
     <message>
         <source>%1 over the %2 samples done (%3)</source>

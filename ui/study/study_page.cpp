@@ -577,6 +577,10 @@ void StudyPage::drawChart() {
         }
         chart.series.push_back(s);
         chart.limits = statisticLimits(shown.statistic, s.x, speeds, means);
+        for (const auto& o : m_runs)
+            if (!o.ok && !o.error.isEmpty() && !o.cancelled && !o.values.empty())
+                chart.failedX.push_back(o.values.front());
+        chart.failedLabel = tr("failed run (see the summary)");
         drawStudyChart(*m_chart, chart);
     } else {
         StudyHistogram h;

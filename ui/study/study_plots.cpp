@@ -54,8 +54,11 @@ void drawStudyChart(QCustomPlot& p, const StudyChart& chart) {
     for (const auto& s : chart.series)
         for (double x : s.x)
             x0 = std::min(x0, x), x1 = std::max(x1, x);
+    for (double x : chart.failedX)
+        x0 = std::min(x0, x), x1 = std::max(x1, x);
     if (x0 > x1)
         x0 = 0, x1 = 1;
+    const double pad = x1 > x0 ? 0.04 * (x1 - x0) : std::max(1.0, 0.04 * std::abs(x0));
     for (std::size_t k = 0; k < chart.series.size(); ++k) {
         const auto& s = chart.series[k];
         const QColor c = kPalette[k % std::size(kPalette)];
@@ -97,15 +100,24 @@ void drawStudyChart(QCustomPlot& p, const StudyChart& chart) {
         g->setName(name + (several ? QCoreApplication::translate("StudyPlots", "median")
                                    : QCoreApplication::translate("StudyPlots", "simulated")));
     }
+    // A criterion of one point is a horizontal line across the chart (a sweep of one value).
     for (const auto& l : chart.limits)
         if (!l.y.empty())
-            addLimit(p, l, x0, x1);
+            addLimit(p, l, l.x.size() > 1 ? x0 : x0 - pad, l.x.size() > 1 ? x1 : x1 + pad);
     p.rescaleAxes();
-    const double pad = x1 > x0 ? 0.04 * (x1 - x0) : 1.0;
     p.xAxis->setRange(x0 - pad, x1 + pad);
     const QCPRange yr = p.yAxis->range();
     const double ypad = yr.size() > 0 ? 0.08 * yr.size() : 1.0;
     p.yAxis->setRange(yr.lower - ypad, yr.upper + 2.5 * ypad);
+    if (!chart.failedX.empty()) {
+        auto* f = p.addGraph();
+        QVector<double> fx(chart.failedX.begin(), chart.failedX.end());
+        f->setData(fx, QVector<double>(fx.size(), yr.lower - 0.5 * ypad));
+        f->setLineStyle(QCPGraph::lsNone);
+        f->setScatterStyle(
+            QCPScatterStyle(QCPScatterStyle::ssCross, QPen(QColor(200, 0, 0), 2), QBrush(), 11));
+        f->setName(chart.failedLabel);
+    }
 }
 
 bool saveStudyChart(const StudyChart& chart, const QString& path, int w, int h, QString* error) {

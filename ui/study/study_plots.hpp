@@ -30,6 +30,10 @@ struct StudyChart {
     QString title, xLabel, yLabel;
     std::vector<StudySeries> series;
     std::vector<LimitCurve> limits;
+    // Parameter values of runs that failed: red crosses along the foot of the chart, so a
+    // missing point reads as missing, not as a gap in the line (label: the legend's words).
+    std::vector<double> failedX;
+    QString failedLabel;
 };
 
 // Draws the chart into plot (cleared first).
