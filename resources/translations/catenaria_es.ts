@@ -5354,10 +5354,6 @@ de la Y</translation>
         <translation>No guardado: %1</translation>
     </message>
     <message>
-        <source>%1. %2</source>
-        <translation>%1. %2</translation>
-    </message>
-    <message>
         <source>Pantograph %1 (governing)</source>
         <translation>Pantógrafo %1 (determinante)</translation>
     </message>
@@ -5369,17 +5365,21 @@ de la Y</translation>
         <source>running: %1</source>
         <translation>en curso: %1</translation>
     </message>
-    <message numerus="yes">
-        <source>; statistics and percentiles of the %n run(s) done</source>
-        <translation><numerusform>; estadísticas y percentiles del cálculo hecho</numerusform><numerusform>; estadísticas y percentiles de los %n cálculos hechos</numerusform></translation>
+    <message>
+        <source>; statistics of the one run done</source>
+        <translation>; estadísticas del único cálculo hecho</translation>
+    </message>
+    <message>
+        <source>; statistics and percentiles of the %1 runs done</source>
+        <translation>; estadísticas y percentiles de los %1 cálculos hechos</translation>
     </message>
     <message>
         <source>Failed runs:</source>
         <translation>Cálculos fallidos:</translation>
     </message>
-    <message numerus="yes">
-        <source>  … and %n more (see the table).</source>
-        <translation><numerusform>  … y %n más (véase la tabla).</numerusform><numerusform>  … y %n más (véase la tabla).</numerusform></translation>
+    <message>
+        <source>  … and %1 more (see the table).</source>
+        <translation>  … y %1 más (véase la tabla).</translation>
     </message>
     <message>
         <source>run</source>
@@ -5433,9 +5433,9 @@ de la Y</translation>
         <source>%1 over the %2 samples done (%3)</source>
         <translation>%1 sobre las %2 muestras hechas (%3)</translation>
     </message>
-    <message numerus="yes">
-        <source>Stored study &quot;%1&quot; of %2 (%n run(s)).</source>
-        <translation><numerusform>Estudio guardado "%1" del %2 (%n cálculo).</numerusform><numerusform>Estudio guardado "%1" del %2 (%n cálculos).</numerusform></translation>
+    <message>
+        <source>Stored study &quot;%1&quot; of %2.</source>
+        <translation>Estudio guardado «%1» del %2.</translation>
     </message>
     <message>
         <source>Recomputing run %1 from its stored case…</source>

@@ -75,14 +75,20 @@ TEST_CASE(
     ui::MainWindow w(dir.filePath("catalogue.sqlite"));
     w.resize(1500, 950);
     w.show();
+    w.resultsDock()->hide();  // the Study page in the whole window
     QString error;
     const auto fixture = db::readCaseFile(QStringLiteral(CATENARIA_SOURCE_DIR) +
                                           "/tests/cases/signoff-12span-2panto.json");
     INFO(fixture.errors.join(" ").toStdString());
     REQUIRE(fixture.ok());
-    const SimulationCase line = fixture.simulationCase;
+    SimulationCase line = fixture.simulationCase;
     REQUIRE(line.train.size() == 2);
-    REQUIRE(w.catalogue()->saveCase(line, &error));
+    // The fixture's catenary has the name of the EN 50318 one with other spans: the catalogue
+    // refuses it under that name, so it is stored under its own.
+    line.catenaries[0].name = "sign-off line catenary";
+    const bool imported = w.catalogue()->saveCase(line, &error);
+    INFO(error.toStdString());
+    REQUIRE(imported);
     const QString name = QString::fromStdString(line.name);
     REQUIRE(w.openCase(name));
     const int casesBefore = static_cast<int>(w.catalogue()->caseNames().size());
@@ -147,10 +153,11 @@ TEST_CASE(
     // Nothing silent: n of N done, k failed, the failed run with its reason.
     CHECK(page->account().done == 2);
     CHECK(page->account().failed == 1);
-    CHECK(page->summary().startsWith("2 of 3 runs done, 1 failed"));
+    CHECK(page->summary().startsWith(
+        "2 of 3 runs done, 1 failed; statistics and percentiles of the 2 runs done."));
     CHECK(page->summary().contains("run 3: "));
     CHECK(page->summary().contains("wave speed"));
-    CHECK(page->status().startsWith("2 of 3 runs done, 1 failed"));
+    CHECK(page->status().contains("with its own copy of the case"));
     auto* chart = child<QCustomPlot>(w, "studyChart");
     CHECK(chartTitle(*chart).contains("2 of 3 runs done, 1 failed"));
     CHECK(chartTitle(*chart).contains(QStringLiteral("pantograph %1").arg(governing + 1)));

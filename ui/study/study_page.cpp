@@ -263,6 +263,7 @@ StudyPage::StudyPage(QWidget* parent) : EditorPage(parent) {
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->verticalHeader()->hide();  // the run number is the first column
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_table->setWordWrap(true);
     m_table->setToolTip(
         tr("One row per run, statistics of the pantograph chosen above; a failed run "
            "says why in its status. Double-click a run to open it in the results window."));
@@ -423,7 +424,8 @@ void StudyPage::finished() {
                      : tr("Not stored: %1").arg(error);
         refreshStored();
     }
-    m_status->setText(tr("%1. %2").arg(account, stored));
+    // The account is in the summary below; the status says what became of the study.
+    m_status->setText(stored.isEmpty() ? account + "." : stored);
     emit studyFinished();
 }
 
@@ -458,7 +460,9 @@ void StudyPage::showSummary() {
     if (m_runner.busy())
         head = tr("running: %1").arg(head);
     if (m_account.done > 0 && (m_paths.isEmpty() || m_account.failed > 0))
-        head += tr("; statistics and percentiles of the %n run(s) done", nullptr, m_account.done);
+        head += m_account.done == 1
+                    ? tr("; statistics of the one run done")
+                    : tr("; statistics and percentiles of the %1 runs done").arg(m_account.done);
     lines << head + ".";
     const QString governing = db::governingSentence(m_account);
     if (!governing.isEmpty())
@@ -470,8 +474,7 @@ void StudyPage::showSummary() {
     for (int i = 0; i < failures.size() && i < kListed; ++i)
         lines << QStringLiteral("  • ") + failures[i];
     if (failures.size() > kListed)
-        lines << tr("  … and %n more (see the table).", nullptr,
-                    static_cast<int>(failures.size()) - kListed);
+        lines << tr("  … and %1 more (see the table).").arg(failures.size() - kListed);
     m_summary->setText(lines.join('\n'));
 }
 
@@ -534,6 +537,14 @@ void StudyPage::showRuns() {
         status->setToolTip(status->text());
     }
     m_table->resizeColumnsToContents();
+    // The status of a failed run is its reason, a sentence: wrapped in a column of its own width.
+    const int last = m_table->columnCount() - 1;
+    int used = 0;
+    for (int c = 0; c < last; ++c)
+        used += m_table->columnWidth(c);
+    const int room = m_table->viewport()->width() - used - 2;
+    m_table->setColumnWidth(last, std::clamp(room, 160, std::max(160, m_table->columnWidth(last))));
+    m_table->resizeRowsToContents();
     showSummary();
     drawChart();
 }
@@ -642,9 +653,8 @@ bool StudyPage::showStoredStudy(const QString& name) {
         if (const auto b = db::caseFromJson(s->baseCaseSnapshot); b.ok())
             m_ranCase = b.simulationCase;
     showRuns();
-    m_status->setText(
-        tr("Stored study \"%1\" of %2 (%n run(s)).", nullptr, static_cast<int>(s->runs.size()))
-            .arg(name, s->createdAt.toLocalTime().toString("yyyy-MM-dd hh:mm")));
+    m_status->setText(tr("Stored study \"%1\" of %2.")
+                          .arg(name, s->createdAt.toLocalTime().toString("yyyy-MM-dd hh:mm")));
     return true;
 }
 
