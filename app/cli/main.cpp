@@ -53,6 +53,7 @@ const char* kUsage =
     "           the SQLite catalogue (default: the user's, created on first use)\n"
     "  study    <name|file.json> [--out DIR] [--jobs N] [--engine local|slurm] [--json] "
     "[--report]\n"
+    "           [--allow-failures]   exit 1 when a run failed, unless --allow-failures\n"
     "           [--partition P] [--time T] [--mem M] [--account A] [--array-limit N]\n"
     "           | --status DIR   parameter sweeps and Monte Carlo studies of deviations\n"
     "\n"
