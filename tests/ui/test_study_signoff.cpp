@@ -7,7 +7,10 @@
 //    failed run with its reason in the summary and the table, and all of it stored;
 //  - the study runs the editor's case with its unsaved edits and stores its own copy of it: the
 //    catalogue's case is not changed and the editor still has unsaved edits.
-// Screenshots signoff_study_pantographs.png, signoff_study_failed.png.
+// Then a Monte Carlo study of the line as built: the summary and the histogram count the samples
+// done and failed, the failed ones listed with their reasons and stored.
+// Screenshots signoff_study_pantographs.png, signoff_study_failed.png,
+// signoff_study_monte_carlo.png.
 #include <qcustomplot.h>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -16,6 +19,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -212,4 +216,37 @@ TEST_CASE(
     table->selectRow(2);
     QApplication::processEvents();
     test::saveScreenshot(w, "signoff_study_failed");
+
+    // Monte Carlo, the issue's line as built (2 mm dropper errors, 5 mm irregularity): whatever
+    // the samples give (today some fail in the statics, "design needs a compressive dropper
+    // force"), the summary and the histogram say how many of the 8 are in the statistics and
+    // list each failed sample with its reason.
+    child<QLineEdit>(w, "studyName")->setText("as built");
+    child<QComboBox>(w, "studyMode")->setCurrentIndex(1);
+    child<QSpinBox>(w, "studySamples")->setValue(8);
+    child<QDoubleSpinBox>(w, "dropperLengthSigma")->setValue(2.0);
+    child<QDoubleSpinBox>(w, "irregularityRms")->setValue(5.0);
+    child<QPushButton>(w, "runStudy")->click();
+    REQUIRE(waitForStudy(*page));
+    REQUIRE(page->runs().size() == 8);
+    int done = 0, failed = 0;
+    for (const auto& r : page->runs()) {
+        done += r.ok ? 1 : 0;
+        failed += r.ok ? 0 : 1;
+        if (!r.ok)
+            CHECK(page->summary().contains(
+                QStringLiteral("run %1: %2").arg(r.index + 1).arg(r.error)));
+    }
+    const QString account = QStringLiteral("%1 of 8 runs done, %2 failed").arg(done).arg(failed);
+    CHECK(page->summary().startsWith(account));
+    CHECK(chartTitle(*chart).contains(account));
+    CHECK(chartTitle(*chart).contains(QStringLiteral("over the %1 samples done").arg(done)));
+    const auto mc = w.catalogue()->loadStudy("as built", &error);
+    REQUIRE(mc);
+    int storedFailed = 0;
+    for (const auto& r : mc->runs)
+        storedFailed += r.done() ? 0 : 1;
+    CHECK(storedFailed == failed);
+    QApplication::processEvents();
+    test::saveScreenshot(w, "signoff_study_monte_carlo");
 }
