@@ -123,6 +123,7 @@ constexpr JsonColumn kJsonColumns[] = {
     {"results", "settings", "object"},
     {"results", "summary", "object"},
     {"studies", "definition", "object"},
+    {"studies", "base_case_json", "object"},  // NULL for studies stored before schema 7
     {"study_runs", "parameter_values", "array"},
     {"study_runs", "run_case", "object"},
     {"study_runs", "statistics", "object"},
@@ -589,13 +590,13 @@ bool Catalogue::verify(int version, QString* error) {
             }
         }
         for (const JsonColumn& j : kJsonColumns) {
-            if (addedIn(j.table, "") > version)
+            if (std::max(addedIn(j.table, ""), addedIn(j.table, j.column)) > version)
                 continue;
             const bool named = QString(j.table) != "results" && QString(j.table) != "study_runs";
-            QSqlQuery bad =
-                exec(m_db, QString("SELECT %1 FROM %2 WHERE json_valid(%3) = 0 OR json_type(%3) <> "
-                                   "'%4' LIMIT 1")
-                               .arg(named ? "name" : "rowid", j.table, j.column, j.type));
+            QSqlQuery bad = exec(
+                m_db, QString("SELECT %1 FROM %2 WHERE %3 IS NOT NULL AND (json_valid(%3) = 0 OR "
+                              "json_type(%3) <> '%4') LIMIT 1")
+                          .arg(named ? "name" : "rowid", j.table, j.column, j.type));
             if (bad.next())
                 throw DbError{QObject::tr("%1: is damaged: %2 has a malformed %3 (not a JSON %4).")
                                   .arg(m_path, rowLabel(j.table, bad.record(), bad.value(0)),

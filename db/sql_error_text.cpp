@@ -77,6 +77,7 @@ QString fieldWords(const QString& column) {
         {"mass_kg", QT_TRANSLATE_NOOP("Catalogue", "mass [kg]")},
         {"fixed", QT_TRANSLATE_NOOP("Catalogue", "fixed (0 or 1)")},
         {"definition", QT_TRANSLATE_NOOP("Catalogue", "definition")},
+        {"base_case_json", QT_TRANSLATE_NOOP("Catalogue", "copy of the case it ran")},
         {"static_force_N", QT_TRANSLATE_NOOP("Catalogue", "static uplift force [N]")},
         {"static_force_at", QT_TRANSLATE_NOOP("Catalogue", "static force defined at")},
         {"support_position", QT_TRANSLATE_NOOP("Catalogue", "support")},

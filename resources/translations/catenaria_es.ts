@@ -246,6 +246,10 @@
         <translation>definición</translation>
     </message>
     <message>
+        <source>copy of the case it ran</source>
+        <translation>copia del caso que calculó</translation>
+    </message>
+    <message>
         <source>static uplift force [N]</source>
         <translation>fuerza estática de elevación [N]</translation>
     </message>

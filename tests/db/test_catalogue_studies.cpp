@@ -120,6 +120,11 @@ TEST_CASE("a study stores its own copy of the case and its failed runs with thei
     CHECK(after->operation.speed == before->operation.speed);
     CHECK(msToKmh(after->operation.speed) == Approx(250.0));
     CHECK(cat->integrityCheck(&error));
+    // A copy that is not a JSON object is found by the checks at open, in words.
+    QSqlQuery q(cat->database());
+    REQUIRE(q.exec("UPDATE studies SET base_case_json = '[1, 2]' WHERE name = 'with failures'"));
+    CHECK_FALSE(cat->integrityCheck(&error));
+    CHECK(error.contains("copy of the case it ran"));
 }
 
 TEST_CASE("a study's account: runs done and failed, the failures and the governing pantograph",
