@@ -57,10 +57,16 @@ QString csvTable(const QString& path) {
     QString html =
         "<table border='1' cellspacing='0' cellpadding='1' width='100%' style='font-size:6.5pt'>";
     bool header = true;
+    int reason = -1;  // the failed runs' reasons are listed above the table, whole
     while (!f.atEnd()) {
         const QStringList cells = csvFields(QString::fromUtf8(f.readLine()).trimmed());
+        if (header)
+            reason = static_cast<int>(cells.indexOf("reason"));
         html += "<tr>";
-        for (const QString& c : cells) {
+        for (int i = 0; i < static_cast<int>(cells.size()); ++i) {
+            if (i == reason)
+                continue;
+            const QString& c = cells[i];
             bool number = false;
             const double v = c.toDouble(&number);
             const QString text = header || !number || c == QString::number(static_cast<int>(v))
