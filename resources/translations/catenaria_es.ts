@@ -5457,16 +5457,16 @@ de la Y</translation>
 <context>
     <name>StudyPlots</name>
     <message>
-        <source>5–95 % of the samples</source>
-        <translation>5–95 % de las muestras</translation>
+        <source>5–95 % of the samples done</source>
+        <translation>5–95 % de las muestras hechas</translation>
     </message>
     <message>
-        <source>samples</source>
-        <translation>muestras</translation>
+        <source>samples done</source>
+        <translation>muestras hechas</translation>
     </message>
     <message>
-        <source>median</source>
-        <translation>mediana</translation>
+        <source>median of the samples done</source>
+        <translation>mediana de las muestras hechas</translation>
     </message>
     <message>
         <source>simulated</source>
@@ -5475,6 +5475,10 @@ de la Y</translation>
     <message>
         <source>%1: cannot be written.</source>
         <translation>%1: no se puede escribir.</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>muestras</translation>
     </message>
 </context>
 <context>

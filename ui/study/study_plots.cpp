@@ -85,19 +85,21 @@ void drawStudyChart(QCustomPlot& p, const StudyChart& chart) {
             fill.setAlpha(50);
             gh->setBrush(fill);
             gh->setChannelFillGraph(gl);
-            gh->setName(name + QCoreApplication::translate("StudyPlots", "5–95 % of the samples"));
+            gh->setName(name +
+                        QCoreApplication::translate("StudyPlots", "5–95 % of the samples done"));
             p.legend->removeItem(p.legend->itemCount() - 2);  // the lower edge has no entry
             auto* dots = p.addGraph();
             dots->setData(sx, sy);
             dots->setLineStyle(QCPGraph::lsNone);
             dots->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, c.lighter(130), 4));
-            dots->setName(name + QCoreApplication::translate("StudyPlots", "samples"));
+            dots->setName(name + QCoreApplication::translate("StudyPlots", "samples done"));
         }
         auto* g = p.addGraph();
         g->setData(xs, med);
         g->setPen(QPen(c, 2));
         g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, c, 6));
-        g->setName(name + (several ? QCoreApplication::translate("StudyPlots", "median")
+        g->setName(name + (several ? QCoreApplication::translate("StudyPlots",
+                                                                 "median of the samples done")
                                    : QCoreApplication::translate("StudyPlots", "simulated")));
     }
     // A criterion of one point is a horizontal line across the chart (a sweep of one value).
