@@ -67,7 +67,7 @@ TEST_CASE("each pantograph of a run is judged as the verdict judges it", "[study
     CHECK(study::governingPantograph({{k[0].worstRatio}, {k[1].worstRatio}}) == 0);
 }
 
-TEST_CASE("a large contact loss is the worst ratio when it is; Fm − 3σ < 0 fails too",
+TEST_CASE("a large contact loss is the worst ratio when it is, and Fm − 3σ < 0 fails too",
           "[study][verdict]") {
     SimulationCase c = en50318Case(250.0);
     c.operation.speed = kmhToMs(280.0);
