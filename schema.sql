@@ -1,4 +1,4 @@
--- Catenaria catalogue, schema version 6 (PRAGMA user_version = 6, application_id 0x43415445).
+-- Catenaria catalogue, schema version 7 (PRAGMA user_version = 7, application_id 0x43415445).
 -- The one definition of the tables: db/ creates new catalogues from this file and upgrades
 -- older ones with db/migrations/. SI units in every column name. Components in use by another
 -- row are protected (ON DELETE RESTRICT); a case's own rows go with it (ON DELETE CASCADE).
@@ -145,6 +145,8 @@ CREATE TABLE droppers (
   -- over the pre-sag, which wins over the span's parabola (docs/case-format.md).
   contact_height_m REAL CHECK (contact_height_m IS NULL OR (contact_height_m > 0 AND contact_height_m < 20)),
   presag_m REAL CHECK (presag_m IS NULL OR abs(presag_m) < 1),
+  -- Schema version 7: the unstretched length as cut (the line as built; docs/case-format.md).
+  cut_length_m REAL CHECK (cut_length_m IS NULL OR (cut_length_m > 0 AND cut_length_m < 20)),
   PRIMARY KEY (catenary_id, span_position, position),
   FOREIGN KEY (catenary_id, span_position) REFERENCES spans(catenary_id, position) ON DELETE CASCADE
 ) STRICT;
@@ -168,6 +170,7 @@ CREATE TABLE stitch_droppers (
   position INTEGER NOT NULL CHECK (position >= 0),
   x_from_support_m REAL NOT NULL CHECK (x_from_support_m <> 0 AND abs(x_from_support_m) < 100),
   dropper_type_id INTEGER NOT NULL REFERENCES dropper_types(id) ON DELETE RESTRICT,
+  cut_length_m REAL CHECK (cut_length_m IS NULL OR (cut_length_m > 0 AND cut_length_m < 20)),  -- schema 7
   PRIMARY KEY (catenary_id, support_position, position),
   FOREIGN KEY (catenary_id, support_position) REFERENCES stitch_wires(catenary_id, support_position) ON DELETE CASCADE
 ) STRICT;
@@ -205,6 +208,8 @@ CREATE TABLE cases (
   moving_window_ahead_m REAL NOT NULL DEFAULT 0 CHECK (moving_window_ahead_m >= 0 AND moving_window_ahead_m < 1e6),
   moving_window_behind_m REAL NOT NULL DEFAULT 0 CHECK (moving_window_behind_m >= 0 AND moving_window_behind_m < 1e6),
   moving_window_attenuation REAL NOT NULL DEFAULT 0.05 CHECK (moving_window_attenuation > 0 AND moving_window_attenuation < 1),
+  -- Schema version 7: which statics hang the line (automatic: as built when a dropper has a cut length).
+  statics_mode TEXT NOT NULL DEFAULT 'automatic' CHECK (statics_mode IN ('automatic', 'design', 'as_built')),
   CHECK (end_x_m > start_x_m),
   CHECK (window_end_m > window_start_m),
   CHECK (contact_method = 'lagrange' OR contact_stiffness_N_per_m > 0),

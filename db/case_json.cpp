@@ -191,9 +191,11 @@ bool uniqueName(std::map<QString, int>& seen, const QString& name, int index, co
 
 const char* kFormat = "catenaria-case";
 // Version 2 added the optional per-dropper "contact_height_m" and "presag_m"; version 3 the
-// pantograph's "static_force_at". Older files are read as they are (they cannot hold those
-// fields; a pantograph without "static_force_at" keeps the spring-datum convention).
-constexpr int kFormatVersion = 3;
+// pantograph's "static_force_at"; version 4 the per-dropper "cut_length_m" (the line as built)
+// and the top-level "statics" ("design" or "as_built"). Older files are read as they are (they
+// cannot hold those fields; a pantograph without "static_force_at" keeps the spring-datum
+// convention; a case without cut lengths is hung by the design statics).
+constexpr int kFormatVersion = 4;
 
 Support readSupport(const QJsonObject& o, const QString& where, QStringList* errors,
                     const std::map<QString, WireType>& wires,
@@ -243,7 +245,7 @@ void readCase(const QJsonObject& root, CaseReadResult& r) {
     if (top.string("format", "", true) != kFormat) {
         top.allow({"format_version", "name", "description", "wire_types", "dropper_types",
                    "pantograph_types", "catenaries", "train", "operation", "solver", "evaluation",
-                   "provenance"});
+                   "provenance", "statics"});
         r.errors = QStringList{QStringLiteral("case: this is not a Catenaria case file (field "
                                               "\"format\" must be \"%1\").")
                                    .arg(kFormat)};
@@ -270,6 +272,11 @@ void readCase(const QJsonObject& root, CaseReadResult& r) {
     }
     c.name = top.string("name", "", true).toStdString();
     c.description = top.string("description", "").toStdString();
+    // Format version 4: which statics hang the line (absent: as built when a dropper has a cut
+    // length, else the design).
+    if (top.has("statics"))
+        c.statics = top.word("statics", {"design", "as_built"}) == "design" ? StaticsMode::Design
+                                                                            : StaticsMode::AsBuilt;
 
     std::map<QString, int> wireNames, dropperNames, pantographNames, catenaryNames;
     std::map<QString, WireType> wires;
@@ -393,6 +400,9 @@ void readCase(const QJsonObject& root, CaseReadResult& r) {
                     dr.contactHeight = df.number("contact_height_m", 0.0);
                 if (df.has("presag_m"))
                     dr.presag = df.number("presag_m", 0.0);
+                // Format version 4: the dropper as built.
+                if (df.has("cut_length_m"))
+                    dr.cutLength = df.number("cut_length_m", 0.0);
                 span.droppers.push_back(dr);
             }
             const int repeat = sf.integer("repeat", 1, 1, 1000);
@@ -549,6 +559,8 @@ QJsonObject caseToJson(const SimulationCase& c) {
                     dj["contact_height_m"] = *d.contactHeight;
                 if (d.presag)
                     dj["presag_m"] = *d.presag;
+                if (d.cutLength)
+                    dj["cut_length_m"] = *d.cutLength;
                 dl.append(dj);
             }
             spans.append(QJsonObject{{"length_m", s.length},
@@ -649,6 +661,8 @@ QJsonObject caseToJson(const SimulationCase& c) {
                                 {"value", QString::fromStdString(t.value)},
                                 {"tag", QString::fromStdString(t.tag)}});
     root["provenance"] = prov;
+    if (c.statics != StaticsMode::Automatic)
+        root["statics"] = c.statics == StaticsMode::Design ? "design" : "as_built";
     return root;
 }
 

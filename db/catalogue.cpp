@@ -169,9 +169,9 @@ void insertSupport(QSqlDatabase& db, qint64 cat, int position, const Support& s)
     for (std::size_t d = 0; d < sw.droppers.size(); ++d)
         exec(db,
              "INSERT INTO stitch_droppers (catenary_id, support_position, position, "
-             "x_from_support_m, dropper_type_id) VALUES (?, ?, ?, ?, ?)",
+             "x_from_support_m, dropper_type_id, cut_length_m) VALUES (?, ?, ?, ?, ?, ?)",
              {cat, position, static_cast<int>(d), sw.droppers[d].position,
-              ensureDropper(db, sw.droppers[d].type)});
+              ensureDropper(db, sw.droppers[d].type), optionalValue(sw.droppers[d].cutLength)});
 }
 
 qint64 ensureCatenary(QSqlDatabase& db, const Catenary& c) {
@@ -204,11 +204,13 @@ qint64 ensureCatenary(QSqlDatabase& db, const Catenary& c) {
         for (std::size_t d = 0; d < span.droppers.size(); ++d)
             exec(db,
                  "INSERT INTO droppers (catenary_id, span_position, position, x_m, "
-                 "dropper_type_id, contact_height_m, presag_m) VALUES (?, ?, ?, ?, ?, ?, ?)",
+                 "dropper_type_id, contact_height_m, presag_m, cut_length_m) VALUES (?, ?, ?, ?, "
+                 "?, ?, ?, ?)",
                  {id, static_cast<int>(s), static_cast<int>(d), span.droppers[d].position,
                   ensureDropper(db, span.droppers[d].type),
                   optionalValue(span.droppers[d].contactHeight),
-                  optionalValue(span.droppers[d].presag)});
+                  optionalValue(span.droppers[d].presag),
+                  optionalValue(span.droppers[d].cutLength)});
     }
     insertSupport(db, id, static_cast<int>(c.spans.size()), c.lastSupport);
     return id;
@@ -290,8 +292,9 @@ Support readSupport(QSqlDatabase& db, qint64 cat, int position) {
         QSqlQuery d =
             exec(db,
                  "SELECT d.x_from_support_m, t.name, t.stiffness_N_per_m, t.EA_N, "
-                 "t.linear_mass_kg_per_m, t.clamp_mass_contact_kg, t.clamp_mass_messenger_kg FROM "
-                 "stitch_droppers d JOIN dropper_types t ON t.id = d.dropper_type_id WHERE "
+                 "t.linear_mass_kg_per_m, t.clamp_mass_contact_kg, t.clamp_mass_messenger_kg, "
+                 "d.cut_length_m FROM stitch_droppers d JOIN dropper_types t ON t.id = "
+                 "d.dropper_type_id WHERE "
                  "d.catenary_id = ? AND d.support_position = ? ORDER BY d.position",
                  {cat, position});
         while (d.next())
@@ -299,7 +302,8 @@ Support readSupport(QSqlDatabase& db, qint64 cat, int position) {
                 {d.value(0).toDouble(),
                  DropperType{d.value(1).toString().toStdString(), d.value(2).toDouble(),
                              d.value(3).toDouble(), d.value(4).toDouble(), d.value(5).toDouble(),
-                             d.value(6).toDouble()}});
+                             d.value(6).toDouble()},
+                 optionalDouble(d.value(7))});
         s.stitchWire = sw;
     }
     return s;
@@ -337,8 +341,8 @@ Catenary readCatenary(QSqlDatabase& db, qint64 id) {
         QSqlQuery d = exec(
             db,
             "SELECT d.x_m, t.name, t.stiffness_N_per_m, t.EA_N, t.linear_mass_kg_per_m, "
-            "t.clamp_mass_contact_kg, t.clamp_mass_messenger_kg, d.contact_height_m, d.presag_m "
-            "FROM droppers d JOIN dropper_types t ON t.id = d.dropper_type_id WHERE "
+            "t.clamp_mass_contact_kg, t.clamp_mass_messenger_kg, d.contact_height_m, d.presag_m, "
+            "d.cut_length_m FROM droppers d JOIN dropper_types t ON t.id = d.dropper_type_id WHERE "
             "d.catenary_id = ? AND d.span_position = ? ORDER BY d.position",
             {id, s.value(0)});
         while (d.next())
@@ -347,11 +351,33 @@ Catenary readCatenary(QSqlDatabase& db, qint64 id) {
                  DropperType{d.value(1).toString().toStdString(), d.value(2).toDouble(),
                              d.value(3).toDouble(), d.value(4).toDouble(), d.value(5).toDouble(),
                              d.value(6).toDouble()},
-                 optionalDouble(d.value(7)), optionalDouble(d.value(8))});
+                 optionalDouble(d.value(7)), optionalDouble(d.value(8)),
+                 optionalDouble(d.value(9))});
         c.spans.push_back(span);
     }
     c.lastSupport = readSupport(db, id, static_cast<int>(c.spans.size()));
     return c;
+}
+
+// The cases.statics_mode words (schema version 7) of StaticsMode.
+QString staticsModeWord(StaticsMode m) {
+    switch (m) {
+        case StaticsMode::Design:
+            return QStringLiteral("design");
+        case StaticsMode::AsBuilt:
+            return QStringLiteral("as_built");
+        case StaticsMode::Automatic:
+            break;
+    }
+    return QStringLiteral("automatic");
+}
+
+StaticsMode staticsModeFromWord(const QString& w) {
+    if (w == QLatin1String("design"))
+        return StaticsMode::Design;
+    if (w == QLatin1String("as_built"))
+        return StaticsMode::AsBuilt;
+    return StaticsMode::Automatic;
 }
 
 QJsonArray jsonArray(const QString& s) {
@@ -524,7 +550,8 @@ bool Catalogue::saveCase(const SimulationCase& c, QString* error, ComponentPolic
                                      s.movingWindow.enabled ? 1 : 0,
                                      s.movingWindow.ahead,
                                      s.movingWindow.behind,
-                                     s.movingWindow.attenuation};
+                                     s.movingWindow.attenuation,
+                                     staticsModeWord(c.statics)};
         const QVariant existing = scalar(m_db, "SELECT id FROM cases WHERE name = ?", {qs(c.name)});
         qint64 id;
         if (existing.isValid()) {
@@ -542,7 +569,7 @@ bool Catalogue::saveCase(const SimulationCase& c, QString* error, ComponentPolic
                 "snapshot_rate_hz = ?, window_start_m = ?, window_end_m = ?, filter_cutoff_hz = ?, "
                 "uplift_supports_m = ?, provenance = ?, moving_window = ?, "
                 "moving_window_ahead_m = ?, moving_window_behind_m = ?, "
-                "moving_window_attenuation = ?, modified_at = "
+                "moving_window_attenuation = ?, statics_mode = ?, modified_at = "
                 "strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?",
                 args);
             exec(m_db, "DELETE FROM case_pantographs WHERE case_id = ?", {id});
@@ -557,9 +584,9 @@ bool Catalogue::saveCase(const SimulationCase& c, QString* error, ComponentPolic
                       "implicit_mass, hht_alpha, output_interval_s, snapshot_rate_hz, "
                       "window_start_m, window_end_m, "
                       "filter_cutoff_hz, uplift_supports_m, provenance, moving_window, "
-                      "moving_window_ahead_m, moving_window_behind_m, moving_window_attenuation) "
-                      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
-                      "?, ?, ?)",
+                      "moving_window_ahead_m, moving_window_behind_m, moving_window_attenuation, "
+                      "statics_mode) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+                      "?, ?, ?, ?, ?, ?, ?, ?)",
                       args)
                      .lastInsertId()
                      .toLongLong();
@@ -656,8 +683,8 @@ std::optional<SimulationCase> Catalogue::loadCase(const QString& name, QString* 
                  "implicit_mass, "
                  "hht_alpha, output_interval_s, snapshot_rate_hz, window_start_m, window_end_m, "
                  "filter_cutoff_hz, uplift_supports_m, provenance, moving_window, "
-                 "moving_window_ahead_m, moving_window_behind_m, moving_window_attenuation "
-                 "FROM cases WHERE name = ?",
+                 "moving_window_ahead_m, moving_window_behind_m, moving_window_attenuation, "
+                 "statics_mode FROM cases WHERE name = ?",
                  {name});
         if (!q.next()) {
             sql::fail(error,
@@ -698,6 +725,7 @@ std::optional<SimulationCase> Catalogue::loadCase(const QString& name, QString* 
         }
         s.movingWindow = {q.value(21).toInt() == 1, q.value(22).toDouble(), q.value(23).toDouble(),
                           q.value(24).toDouble()};
+        c.statics = staticsModeFromWord(q.value(25).toString());
         QSqlQuery p = exec(m_db,
                            "SELECT pantograph_id, offset_m FROM case_pantographs WHERE case_id = ? "
                            "ORDER BY position",

@@ -106,6 +106,9 @@ int addedIn(const QString& table, const QString& column) {
         {{"cases", "moving_window_ahead_m"}, 6},
         {{"cases", "moving_window_behind_m"}, 6},
         {{"cases", "moving_window_attenuation"}, 6},
+        {{"droppers", "cut_length_m"}, 7},
+        {{"stitch_droppers", "cut_length_m"}, 7},
+        {{"cases", "statics_mode"}, 7},
     };
     const auto it = added.find({table, column});
     return it == added.end() ? 1 : it->second;
@@ -476,7 +479,8 @@ bool Catalogue::migrate(int from, QString* error) {
         ":/catalogue/migrations/003_strict_and_dropper_geometry.sql",
         ":/catalogue/migrations/004_studies.sql",
         ":/catalogue/migrations/005_stitch_wires_and_static_force_at.sql",
-        ":/catalogue/migrations/006_moving_window.sql"};
+        ":/catalogue/migrations/006_moving_window.sql",
+        ":/catalogue/migrations/007_as_built_droppers.sql"};
     static_assert(std::size(kSteps) == kSchemaVersion + 1);
     if (from < 1 || from > kSchemaVersion)
         return fail(error, QObject::tr("%1: has an impossible catalogue schema number (%2).")

@@ -107,6 +107,8 @@ QString fieldWords(const QString& column) {
         {"encumbrance_m", QT_TRANSLATE_NOOP("Catalogue", "system height (encumbrance) [m]")},
         {"length_m", QT_TRANSLATE_NOOP("Catalogue", "span length [m]")},
         {"presag_m", QT_TRANSLATE_NOOP("Catalogue", "pre-sag [m]")},
+        {"cut_length_m", QT_TRANSLATE_NOOP("Catalogue", "dropper length as cut [m]")},
+        {"statics_mode", QT_TRANSLATE_NOOP("Catalogue", "statics (design or as built)")},
         {"x_m", QT_TRANSLATE_NOOP("Catalogue", "dropper position in the span [m]")},
         {"speed_kmh", QT_TRANSLATE_NOOP("Catalogue", "speed [km/h]")},
         {"integrator", QT_TRANSLATE_NOOP("Catalogue", "integrator")},

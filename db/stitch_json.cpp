@@ -60,6 +60,8 @@ std::optional<StitchWire> readStitchWire(const QJsonObject& support, const QStri
                          .arg(dt));
         else
             sd.type = dit->second;
+        if (d.contains("cut_length_m"))
+            sd.cutLength = number(d, "cut_length_m", dw, errors);
         s.droppers.push_back(sd);
     }
     return s;
@@ -67,8 +69,12 @@ std::optional<StitchWire> readStitchWire(const QJsonObject& support, const QStri
 
 QJsonObject writeStitchWire(const StitchWire& s) {
     QJsonArray dl;
-    for (const auto& d : s.droppers)
-        dl.append(QJsonObject{{"x_m", d.position}, {"type", QString::fromStdString(d.type.name)}});
+    for (const auto& d : s.droppers) {
+        QJsonObject dj{{"x_m", d.position}, {"type", QString::fromStdString(d.type.name)}};
+        if (d.cutLength)
+            dj["cut_length_m"] = *d.cutLength;
+        dl.append(dj);
+    }
     return QJsonObject{{"type", QString::fromStdString(s.type.name)},
                        {"tension_N", s.tension},
                        {"length_m", s.length},

@@ -64,6 +64,16 @@ System::System(const SimulationCase& c, const statics::LineStatics& st, MassMatr
         m_droppers.insert(m_droppers.end(), drops.begin(), drops.end());
     }
     m_f = Vector::Zero(m_size);
+    // A dropper slack in the static state (as-built statics): K holds its linear bar and the
+    // law its offset k·(geometric − unstretched) < 0, so at u = 0 the bar would push with
+    // k·slack; the load k·slack·b cancels that, and the dropper carries nothing until taut.
+    for (std::size_t i = 0, first = 0; i < st.catenaries.size(); ++i) {
+        const auto& dds = st.catenaries[i].design.droppers;
+        for (std::size_t d = 0; d < dds.size(); ++d)
+            if (dds[d].slack > 0.0)
+                m_droppers[first + d].b.addTo(m_f, dds[d].stiffness * dds[d].slack);
+        first += dds.size();
+    }
     for (std::size_t p = 0; p < c.train.size(); ++p) {
         m_preloads.push_back(pantographPreload(c, st, static_cast<int>(p)));
         const PantographBlock b =

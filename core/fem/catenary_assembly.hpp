@@ -22,6 +22,9 @@ struct DropperDesign {
     double length = 0.0;           // m, unstretched length (geometric − preload / stiffness)
     double stiffness = 0.0;        // N/m
     double mass = 0.0;             // kg, dropper wire (half lumped at each clamp)
+    // m, unstretched − geometric length of a dropper that is slack in the static state (the
+    // as-built statics; then preload = 0); 0 for a taut one.
+    double slack = 0.0;
 };
 
 // What the statics decide about the catenary before it is assembled for dynamics.

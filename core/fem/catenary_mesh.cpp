@@ -93,10 +93,12 @@ CatenaryMesh::CatenaryMesh(const Catenary& c, double hmax) : m_catenary(&c) {
                 md.index = k.stitchDropper;
                 md.stitchSupport = k.stitchSupport;
                 md.type = sd.type;
+                md.cutLength = sd.cutLength;
                 md.designHeight = designContactHeight(k.x);
             } else {
                 md.index = k.dropper;
                 md.type = span.droppers[static_cast<std::size_t>(k.dropper)].type;
+                md.cutLength = span.droppers[static_cast<std::size_t>(k.dropper)].cutLength;
                 md.designHeight = designedDropperHeight(c, s, static_cast<std::size_t>(k.dropper));
             }
             m_droppers.push_back(md);

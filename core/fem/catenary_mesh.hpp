@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "model/catenary.hpp"
@@ -24,6 +25,7 @@ struct MeshDropper {
     double x = 0.0;             // m, absolute position along the track
     double designHeight = 0.0;  // m, designed contact-wire height at the dropper
     DropperType type;
+    std::optional<double> cutLength;  // m, unstretched length as cut (as-built statics)
 };
 
 // Designed contact-wire height at dropper `dropper` of span `span` (0-based), m. Precedence

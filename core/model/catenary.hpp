@@ -15,11 +15,15 @@ namespace catenaria {
 // of precedence: `contactHeight` when given; else the straight line between the two support
 // heights minus `presag` when given (data sheets give the pre-sag per dropper, e.g.
 // 0/24/41/52/55/52/41/24/0 mm); else that line minus the span's pre-sag parabola 4·s·ξ(1−ξ).
+// `cutLength`, when given, is the dropper as built: its unstretched length as cut. The as-built
+// statics (core/statics/as_built_statics.hpp) then hang the wire where equilibrium puts it and
+// the designed height only says how far it is from the drawing.
 struct Dropper {
     double position = 0.0;  // m from the span's start support
     DropperType type;
     std::optional<double> contactHeight{};  // m, designed contact-wire height at this dropper
     std::optional<double> presag{};         // m, contact-wire pre-sag at this dropper (+ = lower)
+    std::optional<double> cutLength{};      // m, unstretched length as cut (as built)
 };
 
 // A support: the contact-wire design height there, the encumbrance (messenger height above

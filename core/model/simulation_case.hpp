@@ -60,6 +60,15 @@ struct TaggedValue {
     std::string tag;
 };
 
+// Which statics hang the line (docs/case-format.md, "statics"):
+//  - Design: every dropper's length is computed from the contact-wire height the drawing gives
+//    (core/statics/catenary_statics.hpp); cut lengths, if any, are ignored;
+//  - AsBuilt: droppers with a cut length have that unstretched length, the others the design's,
+//    and the wire hangs where the equilibrium with tension-only droppers puts it
+//    (core/statics/as_built_statics.hpp);
+//  - Automatic: AsBuilt when any dropper has a cut length, else Design.
+enum class StaticsMode { Automatic, Design, AsBuilt };
+
 struct SimulationCase {
     std::string name;
     std::string description;
@@ -69,7 +78,13 @@ struct SimulationCase {
     SolverSettings solver;
     Evaluation evaluation;
     std::vector<TaggedValue> provenance;
+    StaticsMode statics = StaticsMode::Automatic;
 };
+
+// Whether any dropper of the case (stitch droppers included) has a cut length.
+bool hasCutLengths(const SimulationCase& c);
+// Whether the case is hung by the as-built statics (the mode resolved, see StaticsMode).
+bool usesAsBuiltStatics(const SimulationCase& c);
 
 inline double kmhToMs(double kmh) {
     return kmh / 3.6;

@@ -63,6 +63,10 @@ void validateStitchWires(const Catenary& c, const std::string& where,
             const auto& sd = sw->droppers[d];
             const std::string dw = where + ", support " + std::to_string(i + 1) +
                                    ", stitch dropper " + std::to_string(d + 1);
+            if (sd.cutLength &&
+                (!std::isfinite(*sd.cutLength) || *sd.cutLength <= 0.0 || *sd.cutLength >= 20.0))
+                out.push_back(dw + ": the length as cut must be within (0, 20) m (got " +
+                              num(*sd.cutLength) + " m).");
             if (!std::isfinite(sd.position) || std::abs(sd.position) >= half)
                 out.push_back(dw + ": position " + num(sd.position) +
                               " m (from the support) must lie strictly between the clamps at ±" +

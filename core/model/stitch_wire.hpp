@@ -9,6 +9,7 @@
 // wire held at its designed height there; unstretched length from the static shape).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "model/components.hpp"
@@ -19,6 +20,7 @@ namespace catenaria {
 struct StitchDropper {
     double position = 0.0;  // m from the support along the track (negative = before it)
     DropperType type;
+    std::optional<double> cutLength{};  // m, unstretched length as cut (as built)
 };
 
 struct StitchWire {

@@ -31,6 +31,7 @@ bool finite(double v) {
 constexpr double kMaxHeight = 20.0;             // m, contact-wire heights
 constexpr double kMaxEncumbrance = 5.0;         // m
 constexpr double kMaxPresag = 1.0;              // m, pre-sag in size
+constexpr double kMaxCutLength = 20.0;          // m, a dropper's length as cut
 constexpr double kMaxSpan = 200.0;              // m, span length
 constexpr double kMaxTension = 1.0e6;           // N
 constexpr double kMaxWireMass = 20.0;           // kg/m
@@ -152,6 +153,10 @@ std::vector<std::string> validateCatenary(const Catenary& c, const std::string& 
                                     *d.contactHeight >= kMaxHeight))
                 out.push_back(dw + ": designed contact-wire height must be within (0, " +
                               num(kMaxHeight) + ") m (got " + num(*d.contactHeight) + " m).");
+            if (d.cutLength &&
+                (!finite(*d.cutLength) || *d.cutLength <= 0.0 || *d.cutLength >= kMaxCutLength))
+                out.push_back(dw + ": the length as cut must be within (0, " + num(kMaxCutLength) +
+                              ") m (got " + num(*d.cutLength) + " m).");
             if (d.presag) {
                 const double limit = std::min(kMaxPresag, 0.1 * s.length);
                 if (!finite(*d.presag) || std::abs(*d.presag) >= limit)

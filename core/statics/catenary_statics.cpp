@@ -74,6 +74,13 @@ std::string fmt(double v, int prec = 3) {
     return s.str();
 }
 
+// Full index of the DOF a dropper hangs from: the messenger's, or its stitch wire's.
+int upperIndex(const fem::CatenaryMesh& mesh, const fem::MeshDropper& d) {
+    return mesh.fullIndex(d.node, d.stitchSupport >= 0 ? Wire::Stitch : Wire::Messenger, false);
+}
+
+}  // namespace
+
 std::string dropperName(const std::string& where, const fem::MeshDropper& d) {
     if (d.stitchSupport >= 0)
         return where + ", support " + std::to_string(d.stitchSupport + 1) + ", stitch dropper " +
@@ -82,14 +89,8 @@ std::string dropperName(const std::string& where, const fem::MeshDropper& d) {
            std::to_string(d.index + 1);
 }
 
-// Full index of the DOF a dropper hangs from: the messenger's, or its stitch wire's.
-int upperIndex(const fem::CatenaryMesh& mesh, const fem::MeshDropper& d) {
-    return mesh.fullIndex(d.node, d.stitchSupport >= 0 ? Wire::Stitch : Wire::Messenger, false);
-}
-
-}  // namespace
-
-fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::string& where) {
+fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::string& where,
+                                   DesignRule rule) {
     const Catenary& cat = mesh.catenary();
     const auto& drops = mesh.droppers();
     const auto& sn = mesh.supportNodes();
@@ -188,7 +189,7 @@ fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::str
             };
             if (!std::isfinite(dd.preload))
                 throw notFinite();
-            if (!(dd.preload > 0.0))
+            if (!(dd.preload > 0.0) && rule == DesignRule::TensionOnly)
                 throw InputError(dropperName(where, d) +
                                  ": the design needs a compressive "
                                  "dropper force (" +
@@ -261,8 +262,10 @@ std::vector<dynamics::NonlinearElement> dropperElements(const fem::CatenaryMesh&
             e.b.index.push_back(offset + mw), e.b.value.push_back(1.0);
         if (cw >= 0)
             e.b.index.push_back(offset + cw), e.b.value.push_back(-1.0);
-        e.law = {dynamics::LawKind::Dropper, design.droppers[d].stiffness,
-                 design.droppers[d].preload};
+        // A slack dropper's law offset is k·(geometric − unstretched) < 0: it carries nothing
+        // until the slack is taken up (System adds the load that balances its linear bar).
+        const auto& dd = design.droppers[d];
+        e.law = {dynamics::LawKind::Dropper, dd.stiffness, dd.preload - dd.stiffness * dd.slack};
         e.cacheKey = firstKey + static_cast<int>(d);
         out.push_back(std::move(e));
     }

@@ -23,15 +23,39 @@
 namespace catenaria::statics {
 
 struct StaticCheck {
-    double maxHeightError = 0.0;  // m, |solved − designed| contact-wire height at the droppers
-    double maxStateError = 0.0;   // m, largest difference of any DOF from the design statics
-    fem::Vector solvedState;      // full DOF list, absolute heights and slopes
+    // m, |solved − designed| contact-wire height at the droppers: the design statics' error; for
+    // the as-built statics the line's largest deviation from its drawing (not an error).
+    double maxHeightError = 0.0;
+    double maxStateError = 0.0;  // m, largest difference of any DOF from the design statics
+    fem::Vector solvedState;     // full DOF list, absolute heights and slopes
+    // The as-built statics (as_built_statics.hpp); zero for the design statics.
+    bool asBuilt = false;
+    int slackDroppers = 0;      // droppers that carry nothing in the static state
+    double largestSlack = 0.0;  // m, largest unstretched − geometric length of a slack one
+    double residual = 0.0;    // relative equilibrium residual ‖K y − f‖ / ‖f‖ at the end
+    int activeSetRounds = 0;  // solves until the set of slack droppers settled
+};
+
+// How strictly the dropper-length calculation judges the drawing.
+enum class DesignRule {
+    // The drawing must be buildable with tension-only droppers (the design statics).
+    TensionOnly,
+    // A compressive preload is computed as it is (the length then comes out longer than the
+    // geometric one, so the dropper as cut hangs slack): the as-built statics take the support
+    // data and the lengths of the droppers without a cut length from the drawing this way.
+    AllowCompression,
 };
 
 // Dropper-length calculation. Throws InputError when the design cannot be built with
 // tension-only droppers (a compressive preload, a messenger below the contact wire) and names
-// the catenary, span and dropper.
-fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::string& where);
+// the catenary, span and dropper; with DesignRule::AllowCompression only a messenger below the
+// contact wire (or a force that is not finite) is refused.
+fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::string& where,
+                                   DesignRule rule = DesignRule::TensionOnly);
+
+// Name of a dropper for messages: "catenary 1, span 3, dropper 4" or
+// "catenary 1, support 5, stitch dropper 2".
+std::string dropperName(const std::string& where, const fem::MeshDropper& d);
 
 // Solves the assembled catenary with the designed droppers under gravity.
 StaticCheck checkAssembledStatics(const fem::CatenaryMesh& mesh, const fem::CatenaryDesign& design);

@@ -4,6 +4,7 @@
 
 #include "linalg/sparse_factor.hpp"
 #include "model/validation.hpp"
+#include "statics/as_built_statics.hpp"
 
 namespace catenaria::statics {
 
@@ -21,7 +22,15 @@ LineStatics solveLineStatics(const SimulationCase& c) {
     for (std::size_t i = 0; i < c.catenaries.size(); ++i) {
         CatenaryStatics cs;
         cs.mesh = std::make_unique<fem::CatenaryMesh>(c.catenaries[i], c.solver.maxElementLength);
-        cs.design = designCatenary(*cs.mesh, "catenary " + std::to_string(i + 1));
+        const std::string where = "catenary " + std::to_string(i + 1);
+        const bool asBuilt = usesAsBuiltStatics(c);
+        cs.design = designCatenary(
+            *cs.mesh, where, asBuilt ? DesignRule::AllowCompression : DesignRule::TensionOnly);
+        if (asBuilt) {
+            AsBuiltStatics ab = solveAsBuilt(*cs.mesh, cs.design, where);
+            cs.design = std::move(ab.design);
+            cs.check = std::move(ab.check);
+        }
         const auto t0 = Clock::now();
         cs.matrices = fem::assembleCatenary(*cs.mesh, cs.design);
         const auto t1 = Clock::now();
@@ -32,7 +41,8 @@ LineStatics solveLineStatics(const SimulationCase& c) {
         cs.factorSeconds = std::chrono::duration<double>(t2 - t1).count();
         cs.nnzK = cs.matrices.stiffness.nonZeros();
         cs.nnzL = f.nnzL();
-        cs.check = checkAssembledStatics(*cs.mesh, cs.design);
+        if (!asBuilt)
+            cs.check = checkAssembledStatics(*cs.mesh, cs.design);
         out.catenaries.push_back(std::move(cs));
     }
     return out;
