@@ -296,7 +296,7 @@ StudyReadResult studyFromJson(const QJsonObject& root) {
         const QString where = "study: deviations";
         checkKeys(dv,
                   {"dropper_length_sigma_m", "dropper_position_sigma_m", "support_height_sigma_m",
-                   "irregularity"},
+                   "irregularity", "realization"},
                   where, errors);
         d.deviations.dropperLengthSigma =
             optionalNumber(dv, "dropper_length_sigma_m", where, errors);
@@ -307,6 +307,13 @@ StudyReadResult studyFromJson(const QJsonObject& root) {
         if (dv.contains("irregularity"))
             d.deviations.irregularity =
                 readIrregularity(dv.value("irregularity").toObject(), errors);
+        // Issue 23: "as_built" (default) or the earlier "designed_heights", to compare.
+        const QJsonValue rv = dv.value("realization");
+        if (rv.toString() == QLatin1String("designed_heights"))
+            d.deviations.realization = study::Realization::DesignedHeights;
+        else if (!rv.isUndefined() && rv.toString() != QLatin1String("as_built"))
+            errors->append(where + QStringLiteral(": field \"realization\" must be \"as_built\" "
+                                                  "or \"designed_heights\"."));
     }
 
     if (root.contains("statistics")) {

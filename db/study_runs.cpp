@@ -69,8 +69,11 @@ QJsonObject studyRunStatistics(const dynamics::SimulationResult& r) {
                     study::statisticValue(r, p, st);
         pantos.append(o);
     }
+    // As built (issue 23): the droppers slack in the sample's static state, counted not refused.
     return QJsonObject{{"pantographs", pantos},
-                       {"uplift_mm", study::statisticValue(r, 0, study::Statistic::UpliftMm)}};
+                       {"uplift_mm", study::statisticValue(r, 0, study::Statistic::UpliftMm)},
+                       {"static_slack_droppers", r.staticSlackDroppers},
+                       {"largest_static_slack_mm", r.largestStaticSlack * 1e3}};
 }
 
 }  // namespace catenaria::db

@@ -1,26 +1,71 @@
-// catenaria-cli statics --case <name|file.json> [--json]
+// catenaria-cli statics --case <name|file.json> [--span N] [--force N] [--json]
+//   [--height-profile F.csv] [--cut-lengths F.csv] [--statics design|as_built]
+//   [--schedule S.csv] [--write-case C.json]
+#include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSaveFile>
 #include <cmath>
 #include <cstdio>
 
 #include "cli/case_loading.hpp"
 #include "cli/cli_args.hpp"
 #include "cli/commands.hpp"
+#include "db/as_built_csv.hpp"
+#include "db/case_json.hpp"
 #include "model/validation.hpp"
+#include "statics/dropper_schedule.hpp"
 #include "statics/line_statics.hpp"
 
 namespace catenaria::cli {
 
 int commandStatics(int argc, char** argv) {
-    const Args a = parseArgs(argc, argv, 2, {"--json"}, {"--case", "--span", "--force", "--db"});
+    const Args a = parseArgs(argc, argv, 2, {"--json"},
+                             {"--case", "--span", "--force", "--db", "--schedule", "--cut-lengths",
+                              "--height-profile", "--statics", "--write-case"});
     if (!a.has("--case"))
         throw UsageError("statics needs --case <name|file.json>");
     if (!a.positional.empty())
         throw UsageError("unexpected argument " + a.positional.front());
-    const SimulationCase c = loadCase(a.option("--case"), a.option("--db"));
+    SimulationCase c = loadCase(a.option("--case"), a.option("--db"));
+    // The line as built (docs/case-format.md): a measured height profile as the drawing, then
+    // installed dropper lengths as cut lengths; each file refused whole with its rows named.
+    auto applyFile = [](const QStringList& errors) {
+        if (!errors.isEmpty())
+            throw InputError(errors.join('\n').toStdString());
+    };
+    if (a.has("--height-profile")) {
+        const QString path = QString::fromStdString(a.option("--height-profile"));
+        applyFile(
+            db::applyHeightProfile(c, db::readHeightProfile(path), QFileInfo(path).fileName()));
+    }
+    if (a.has("--cut-lengths")) {
+        const QString path = QString::fromStdString(a.option("--cut-lengths"));
+        applyFile(db::applyCutLengths(c, db::readCutLengths(path), QFileInfo(path).fileName()));
+    }
+    if (a.has("--statics")) {
+        const std::string m = a.option("--statics");
+        if (m != "design" && m != "as_built")
+            throw UsageError("--statics must be design or as_built (got " + m + ")");
+        c.statics = m == "design" ? StaticsMode::Design : StaticsMode::AsBuilt;
+    }
     const auto st = statics::solveLineStatics(c);
+    if (a.has("--schedule")) {
+        QString error;
+        if (!db::writeScheduleCsv(QString::fromStdString(a.option("--schedule")),
+                                  statics::dropperSchedule(c, st), &error))
+            throw RunError(error.toStdString());
+    }
+    if (a.has("--write-case")) {
+        QSaveFile f(QString::fromStdString(a.option("--write-case")));
+        if (!f.open(QIODevice::WriteOnly) ||
+            f.write(QJsonDocument(db::caseToJson(c)).toJson(QJsonDocument::Indented)) < 0 ||
+            !f.commit())
+            throw RunError("--write-case: the case could not be written to " +
+                           a.option("--write-case") + " (" + f.errorString().toStdString() + ").");
+    }
     const auto& cs = st.catenaries.front();
     const int spans = static_cast<int>(c.catenaries.front().spans.size());
     const int span = a.has("--span")
@@ -36,9 +81,14 @@ int commandStatics(int argc, char** argv) {
     if (force > 0.0)
         big = statics::contactWireElasticity(*cs.mesh, cs.matrices, span, 0.25, force, &cs.design);
 
-    double maxErr = 0.0;
-    for (const auto& k : st.catenaries)
+    double maxErr = 0.0, largestSlack = 0.0;
+    int slack = 0;
+    const bool asBuilt = usesAsBuiltStatics(c);
+    for (const auto& k : st.catenaries) {
         maxErr = std::max(maxErr, k.check.maxHeightError);
+        slack += k.check.slackDroppers;
+        largestSlack = std::max(largestSlack, k.check.largestSlack);
+    }
     long nnzK = 0, nnzL = 0;
     for (const auto& k : st.catenaries)
         nnzK += k.nnzK, nnzL += k.nnzL;
@@ -62,7 +112,10 @@ int commandStatics(int argc, char** argv) {
                       {"nnz_L", static_cast<double>(nnzL)},
                       {"assembly_s", cs.assemblySeconds},
                       {"factorization_s", cs.factorSeconds},
-                      {"max_height_error_m", maxErr},
+                      {"statics", asBuilt ? "as_built" : "design"},
+                      {asBuilt ? "max_deviation_from_design_m" : "max_height_error_m", maxErr},
+                      {"slack_droppers", slack},
+                      {"largest_slack_m", largestSlack},
                       {"dropper_lengths_m", lengths},
                       {"designed_heights_m", designed},
                       {"solved_heights_m", solved},
@@ -103,7 +156,13 @@ int commandStatics(int argc, char** argv) {
                         cat.check.solvedState[fem::fullIndex(d.node, fem::Wire::Contact, false)]);
         }
     }
-    std::printf("\nLargest height error of the assembled model: %.3g m\n", maxErr);
+    if (asBuilt)
+        std::printf(
+            "\nAs built (droppers of the lengths as cut, tension-only): the contact wire lies up "
+            "to %.1f mm from its designed height; %d slack dropper(s), largest slack %.1f mm\n",
+            maxErr * 1e3, slack, largestSlack * 1e3);
+    else
+        std::printf("\nLargest height error of the assembled model: %.3g m\n", maxErr);
     std::printf("Contact-wire elasticity, span %d (small force, all droppers taut):\n", span + 1);
     std::printf(
         "  at support %.3f mm/N, mid-span %.3f mm/N, max %.3f, min %.3f mm/N, "

@@ -66,6 +66,11 @@ SimulationResult runSimulation(const SimulationCase& c, const ProgressCallback& 
 
     SimulationResult r;
     r.staticsSeconds = staticsSeconds;
+    r.asBuiltStatics = usesAsBuiltStatics(c);
+    for (const auto& cs : st.catenaries) {
+        r.staticSlackDroppers += cs.check.slackDroppers;
+        r.largestStaticSlack = std::max(r.largestStaticSlack, cs.check.largestSlack);
+    }
     r.dofs = sys.size();
     r.speed = v;
     const double duration = (c.operation.endX - c.operation.startX) / v;

@@ -87,6 +87,11 @@ struct SimulationResult {
     std::vector<CatenarySnapshotGrid> grids;         // per catenary
     std::vector<Snapshot> snapshots;
     int maxSlackDroppers = 0;
+    // The statics the line was hung by: as built (core/statics/as_built_statics.hpp) or the
+    // design; as built, the droppers slack in the static state and the largest slack (m).
+    bool asBuiltStatics = false;
+    int staticSlackDroppers = 0;
+    double largestStaticSlack = 0.0;
     // Moving window (solver.movingWindow, dynamics/moving_window.hpp); zero / empty without one.
     // integratedDofs: the most DOFs integrated at once (dofs is the whole line's count).
     int integratedDofs = 0;

@@ -1,7 +1,18 @@
 // Realizes the random deviations of one Monte Carlo sample on a case: what the built line
 // differs from its drawing by (docs/study-format.md, "Deviations").
 //
-// Every dropper of the deviated case gets its own designed contact-wire height
+// As built (Realization::AsBuilt, the default; issue 23): the droppers are cut to the drawing's
+// schedule and hung by the as-built statics (core/statics/as_built_statics.hpp):
+//   drawing   h_d = h_design(d) + z(x_d)              (the irregularity, as below)
+//   cut       L_d = L(drawing, d) + ε_d                (the design statics' length, plus its error)
+//   supports  each support's contact and messenger point moved by δ
+// and the sample's designed heights (the drawing) also take the supports' line (1 − ξ) δ_a + ξ δ_b,
+// so that the as-built statics read the support data from where the supports stand. A dropper cut
+// too long for where it hangs is slack (counted by the statics), never refused; a dropper cut ε
+// too long lowers the wire there by only part of ε, the messenger taking the rest.
+//
+// Designed heights (Realization::DesignedHeights, the realization before issue 23, kept to
+// compare): every dropper of the deviated case gets its own designed contact-wire height
 // (Dropper::contactHeight), computed from the base case's design and then changed:
 //   h_d = h_design(d) − ε_d + (1 − ξ) δ_a + ξ δ_b + z(x_d)
 // ε_d  dropper length error (Gaussian): a dropper cut ε too long holds the wire ε lower. It is
@@ -30,10 +41,11 @@ namespace catenaria::study {
 
 // What one sample changed, for the run's record (root mean squares over the line, m).
 struct RealizedDeviations {
-    double dropperHeightRms = 0.0;    // of the total change of the designed heights
+    double dropperHeightRms = 0.0;    // of the change of the designed heights (as built: z + δ)
     double dropperPositionRms = 0.0;  // of η
     double supportHeightRms = 0.0;    // of δ
     double irregularityRms = 0.0;     // of z at the droppers
+    double dropperLengthRms = 0.0;    // of ε (as built: on the cut lengths)
     int droppers = 0;
 };
 

@@ -47,11 +47,22 @@ struct IrregularityPsd {
 
 // The random deviations of a built line from its drawing, each absent unless given. Gaussian
 // errors have zero mean and the standard deviation given (m).
+// How a sample's errors become a line (docs/study-format.md, "Deviations"):
+//  - AsBuilt: droppers are cut to the schedule of the drawing (with its irregularity), each
+//    cut length off by its error; the supports stand off by theirs; the sample is hung by the
+//    as-built statics, where a dropper may hang slack (counted, never refused);
+//  - DesignedHeights: the errors become new designed contact-wire heights and the statics
+//    compute new dropper lengths for them (the realization before issue 23; kept by name to
+//    compare: it holds the wire the full error lower and refuses a sample that would need a
+//    compressive dropper).
+enum class Realization { AsBuilt, DesignedHeights };
+
 struct DeviationModel {
-    std::optional<double> dropperLengthSigma;    // m: the wire hangs lower by the error
+    std::optional<double> dropperLengthSigma;    // m: each dropper cut this much too long
     std::optional<double> dropperPositionSigma;  // m along the span
     std::optional<double> supportHeightSigma;    // m: contact and messenger point of a support
     std::optional<IrregularityPsd> irregularity;
+    Realization realization = Realization::AsBuilt;
     bool any() const {
         return dropperLengthSigma || dropperPositionSigma || supportHeightSigma || irregularity;
     }

@@ -45,12 +45,14 @@ DeviationModel zeroModel() {
     m.dropperPositionSigma = 0.0;
     m.supportHeightSigma = 0.0;
     m.irregularity = irregularity(0.0);
+    m.realization = Realization::DesignedHeights;
     return m;
 }
 
 }  // namespace
 
-TEST_CASE("zero deviations give the design's heights bit for bit", "[core][study]") {
+TEST_CASE("designed heights: zero deviations give the design's heights bit for bit",
+          "[core][study]") {
     const SimulationCase base = en50318ShortLine(300.0, 4);
     const SimulationCase dev = applyDeviations(base, zeroModel(), 99, 3);
     const Catenary& a = base.catenaries[0];
@@ -66,7 +68,8 @@ TEST_CASE("zero deviations give the design's heights bit for bit", "[core][study
     CHECK(b.lastSupport.contactHeight == a.lastSupport.contactHeight);
 }
 
-TEST_CASE("a zero-amplitude sample runs exactly as the deterministic case", "[core][study]") {
+TEST_CASE("designed heights: a zero-amplitude sample runs exactly as the deterministic case",
+          "[core][study]") {
     SimulationCase base = en50318ShortLine(300.0, 4);
     base.solver.maxElementLength = 0.5;
     base.solver.timeStep = 1e-3;
@@ -85,6 +88,7 @@ TEST_CASE("dropper-length and support errors change the designed heights as mode
     DeviationModel m;
     m.dropperLengthSigma = 0.004;
     m.supportHeightSigma = 0.01;
+    m.realization = Realization::DesignedHeights;
     RealizedDeviations rd;
     const SimulationCase dev = applyDeviations(base, m, 7, 2, &rd);
     // The same draws, replayed: h = h_design − ε + (1 − ξ) δ_a + ξ δ_b.
@@ -133,6 +137,7 @@ TEST_CASE("the dispersion of sigma grows with the irregularity's amplitude", "[c
     for (double rms : {0.0, 0.002, 0.005}) {
         DeviationModel m;
         m.irregularity = irregularity(rms);
+        m.realization = Realization::DesignedHeights;
         std::vector<double> sigmas;
         for (int s = 0; s < 6; ++s)
             sigmas.push_back(statisticValue(
