@@ -309,8 +309,9 @@ QStringList applyHeightProfile(SimulationCase& c, const HeightProfileFile& file,
         }
         Catenary& cat = out.catenaries[static_cast<std::size_t>(ci)];
         const auto sx = cat.supportPositions();
-        for (std::size_t s = 0; s < cat.spans.size() && errors.size() < kMaxErrors; ++s)
-            for (std::size_t d = 0; d < cat.spans[s].droppers.size(); ++d) {
+        bool outside = false;  // one refusal per catenary: the first dropper outside
+        for (std::size_t s = 0; s < cat.spans.size() && !outside; ++s)
+            for (std::size_t d = 0; d < cat.spans[s].droppers.size() && !outside; ++d) {
                 Dropper& dr = cat.spans[s].droppers[d];
                 const double x = sx[s] + dr.position;
                 if (pts.size() < 2 || x < pts.front()->position || x > pts.back()->position) {
@@ -323,7 +324,8 @@ QStringList applyHeightProfile(SimulationCase& c, const HeightProfileFile& file,
                                   .arg(x)
                                   .arg(pts.front()->position)
                                   .arg(pts.back()->position);
-                    break;
+                    outside = true;
+                    continue;
                 }
                 const auto hi = std::lower_bound(
                     pts.begin(), pts.end(), x,

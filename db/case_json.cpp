@@ -264,8 +264,8 @@ void readCase(const QJsonObject& root, CaseReadResult& r) {
         return;
     }
     if (version < 1 || version != std::floor(version)) {
-        r.errors.append(QStringLiteral("case: field \"format_version\" must be 1, 2 or %1 (got "
-                                       "%2).")
+        r.errors.append(QStringLiteral("case: field \"format_version\" must be a whole number "
+                                       "from 1 to %1 (got %2).")
                             .arg(kFormatVersion)
                             .arg(version));
         return;

@@ -221,6 +221,8 @@ int runStudyTask(const QString& dir, int index) {
     result["dofs"] = r.dofs;
     result["pantographs"] = statistics["pantographs"];
     result["uplift_mm"] = statistics["uplift_mm"];
+    result["static_slack_droppers"] = statistics["static_slack_droppers"];
+    result["largest_static_slack_mm"] = statistics["largest_static_slack_mm"];
     result["summary"] = db::summaryJson(c, r);
     if (!db::writeJsonAtomically(resultPath, result, &error)) {
         std::fprintf(stderr, "run %d: %s\n", index, qPrintable(error));

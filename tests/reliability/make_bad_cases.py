@@ -59,8 +59,8 @@ def many(*fs):
 # name, change, fragment (or None with raw text), raw file text
 cases = [
     ('format_wrong', setk(top, 'format', 'excel'), 'this is not a Catenaria case file'),
-    ('format_version_negative', setk(top, 'format_version', -1), '"format_version" must be 1, 2 or 3 (got -1)'),
-    ('format_version_fraction', setk(top, 'format_version', 1.9), '"format_version" must be 1, 2 or 3 (got 1.9)'),
+    ('format_version_negative', setk(top, 'format_version', -1), '"format_version" must be a whole number from 1 to 4 (got -1)'),
+    ('format_version_fraction', setk(top, 'format_version', 1.9), '"format_version" must be a whole number from 1 to 4 (got 1.9)'),
     ('format_version_newer', setk(top, 'format_version', 99), 'format version 99 is newer than this program reads'),
     ('format_version_text', setk(top, 'format_version', '2'), 'field "format_version" must be a number'),
     ('name_missing', delk(top, 'name'), 'case: field "name" is missing'),
