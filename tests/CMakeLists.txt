@@ -85,6 +85,13 @@ if(NOT CATENARIA_CORE_ONLY)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/app/study_slurm_test.cmake)
   set_tests_properties(app_study_slurm PROPERTIES LABELS slurm SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 600
                        ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/app_study_slurm/xdg")
+  # The line as built (issue 23): schedule, cut lengths, the as-built Monte Carlo (about 60 s).
+  add_test(NAME app_as_built
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:catenaria-cli>
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/app_as_built
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/app/as_built_test.cmake)
+  set_tests_properties(app_as_built PROPERTIES LABELS "app;study"
+                       ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;XDG_RUNTIME_DIR=;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/app_as_built/xdg")
   # Reliability: bad case files, each refused with its own message (tests/reliability).
   add_test(NAME reliability_bad_cases
            COMMAND ${CMAKE_COMMAND}

@@ -33,6 +33,8 @@ struct Row {
     bool done = false;
     QString error;
     double solver = 0.0, speedKmh = 0.0;
+    int slackDroppers = 0;      // as built: droppers slack in the static state
+    double largestSlack = 0.0;  // mm
     double started = 0.0, finished = 0.0;
     // [pantograph][statistic key]
     std::vector<std::map<std::string, double>> stats;
@@ -89,6 +91,8 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
         r.done = res.value("status").toString() == "done";
         r.error = res.value("error").toString();
         r.solver = res.value("solver_s").toDouble();
+        r.slackDroppers = res.value("static_slack_droppers").toInt();
+        r.largestSlack = res.value("largest_static_slack_mm").toDouble();
         r.started = res.value("started_ms").toDouble();
         r.finished = res.value("finished_ms").toDouble();
         r.speedKmh = res.value("summary").toObject().value("speed_kmh").toDouble();
@@ -124,7 +128,7 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
         for (auto st : def.statistics)
             if (study::isLineWide(st))
                 out << ',' << QString::fromStdString(study::statisticKey(st));
-        out << ",solver_s\n";
+        out << ",static_slack_droppers,largest_static_slack_mm,solver_s\n";
         for (const Row& r : rows) {
             out << r.index << ',' << r.point << ',' << r.sample;
             for (double v : r.values)
@@ -137,6 +141,10 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
             for (auto st : def.statistics)
                 if (study::isLineWide(st))
                     out << ',' << exact(statOf(r, 0, st));
+            if (r.done)
+                out << ',' << r.slackDroppers << ',' << exact(r.largestSlack);
+            else
+                out << ",,";
             out << ',' << (r.done ? exact(r.solver) : QString()) << '\n';
         }
     }
@@ -226,6 +234,8 @@ bool collectStudy(const PreparedStudy& s, QString* error, QString* summary) {
             o["error"] = r.error;
         if (r.done) {
             o["solver_s"] = r.solver;
+            o["static_slack_droppers"] = r.slackDroppers;
+            o["largest_static_slack_mm"] = r.largestSlack;
             QJsonArray jp;
             for (int p = 0; p < pantographs; ++p) {
                 QJsonObject so;

@@ -22,7 +22,7 @@ if(NOT out MATCHES "study: monte_carlo: field \"sampels\" is not known; did you 
   message(FATAL_ERROR "unknown key: ${out}")
 endif()
 run_cli(2 out study no-such-study --out ${WORK_DIR}/none)
-if(NOT out MATCHES "neither a study file nor a bundled study \\(deviation-monte-carlo, en50318-speed-sweep\\)")
+if(NOT out MATCHES "neither a study file nor a bundled study \\(deviation-monte-carlo-as-built, deviation-monte-carlo, en50318-speed-sweep\\)")
   message(FATAL_ERROR "unknown study: ${out}")
 endif()
 
@@ -95,8 +95,8 @@ endif()
 write_study(${WORK_DIR}/det.json det "\"parameters\": [{\"path\": \"operation.speed_kmh\", \"values\": [300]}],")
 write_study(${WORK_DIR}/zero.json zero "\"parameters\": [{\"path\": \"operation.speed_kmh\", \"values\": [300]}],
   \"monte_carlo\": {\"seed\": 5, \"samples\": 2},
-  \"deviations\": {\"dropper_length_sigma_m\": 0, \"dropper_position_sigma_m\": 0,
-    \"support_height_sigma_m\": 0, \"irregularity\": {\"form\": \"power_law\", \"psd_m3\": 1e-4,
+  \"deviations\": {\"realization\": \"designed_heights\", \"dropper_length_sigma_m\": 0,
+    \"dropper_position_sigma_m\": 0, \"support_height_sigma_m\": 0, \"irregularity\": {\"form\": \"power_law\", \"psd_m3\": 1e-4,
     \"reference_wavelength_m\": 60, \"exponent\": 3, \"min_wavelength_m\": 15,
     \"max_wavelength_m\": 240, \"rms_m\": 0}},")
 run_cli(0 out study ${WORK_DIR}/det.json --out ${WORK_DIR}/det)
