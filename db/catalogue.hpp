@@ -139,6 +139,7 @@ class Catalogue {
         int pantographs = 0;
         QString line;  // the catenaries' names, joined by " + "
         double wallSeconds = 0.0;
+        QJsonObject caseJson;  // the case as it was run (its settings tell runs apart)
     };
     std::optional<QList<ResultInfo>> listResults(QString* error);
     // A stored result by id: the case as it was run, the result rebuilt from the stored series

@@ -29,6 +29,7 @@ Catalogue::ResultInfo infoFrom(qint64 id, const QString& caseName, const QString
     for (const auto& cat : caseJson["catenaries"].toArray())
         line << cat.toObject()["name"].toString();
     info.line = line.join(" + ");
+    info.caseJson = caseJson;
     return info;
 }
 

@@ -24,6 +24,97 @@ QJsonArray metricsJson(const post::ContactStatistics& s, double upliftMm) {
                       m("uplift_mm", upliftMm),   m("loss_percent", s.lossPercent)};
 }
 
+namespace {
+
+const char* quantityKey(post::Quantity q) {
+    switch (q) {
+        case post::Quantity::MeanForce:
+            return "mean_N";
+        case post::Quantity::StandardDeviation:
+            return "sigma_N";
+        case post::Quantity::StatisticalMaximum:
+            return "stat_max_N";
+        case post::Quantity::StatisticalMinimum:
+            return "stat_min_N";
+        case post::Quantity::MaximumForce:
+            return "max_N";
+        case post::Quantity::MinimumForce:
+            return "min_N";
+        case post::Quantity::Uplift:
+            return "uplift_mm";
+        case post::Quantity::ContactLoss:
+            return "loss_percent";
+    }
+    return "";
+}
+
+const char* basisKey(post::Basis b) {
+    switch (b) {
+        case post::Basis::En50318Range:
+            return "en50318_range";
+        case post::Basis::En50367MeanForceMax:
+            return "en50367_mean_force_max";
+        case post::Basis::TsiSigma:
+            return "tsi_sigma";
+        case post::Basis::En50367StatMin:
+            return "en50367_stat_min";
+        case post::Basis::TsiArcing:
+            return "tsi_arcing";
+        case post::Basis::TsiUpliftSpace:
+            return "tsi_uplift_space";
+    }
+    return "";
+}
+
+QJsonValue finite(double v) {
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
+
+}  // namespace
+
+QJsonObject verdictJson(const post::Verdict& v) {
+    QJsonArray checks;
+    for (const post::Check& c : v.checks) {
+        const int d = post::shownDecimals(c);
+        checks.append(QJsonObject{
+            {"quantity", quantityKey(c.quantity)},
+            {"basis", basisKey(c.basis)},
+            {"pantograph", c.pantograph < 0 ? QJsonValue() : QJsonValue(c.pantograph + 1)},
+            {"value", c.value},
+            {"lower", finite(c.lower)},
+            {"upper", finite(c.upper)},
+            {"lower_strict", c.lowerStrict},
+            {"utilisation", finite(c.utilisation)},
+            // The display rule (docs/criteria.md): the value as shown, to the decimals that
+            // make its comparison with the limit visible.
+            {"shown_decimals", d},
+            {"shown_value", QString::number(c.value, 'f', d)},
+            {"outcome", c.passed() ? "pass" : "fail"}});
+    }
+    QJsonArray pantographs;
+    for (const post::PantographVerdict& p : v.pantographs)
+        pantographs.append(QJsonObject{
+            {"pantograph", p.pantograph + 1},
+            {"checks", p.checks},
+            {"failures", p.failures},
+            {"outcome", p.failures == 0 ? "pass" : "fail"},
+            {"utilisation", finite(p.utilisation)},
+            {"decisive", p.decisive < 0 ? QJsonValue()
+                                        : QJsonValue(quantityKey(v.checks[p.decisive].quantity))}});
+    QJsonArray notEvaluated;
+    for (int p : v.notEvaluated)
+        notEvaluated.append(p + 1);
+    return QJsonObject{
+        {"outcome", v.passed() ? "pass" : "fail"},
+        {"checks_total", static_cast<int>(v.checks.size())},
+        {"failures", v.failures()},
+        {"en50318_reference", v.en50318Reference},
+        {"governing_pantograph", v.governing < 0 ? QJsonValue() : QJsonValue(v.governing + 1)},
+        {"pantographs", pantographs},
+        {"not_evaluated_pantographs", notEvaluated},
+        {"checks", checks}};
+}
+
 QJsonObject summaryJson(const SimulationCase& c, const dynamics::SimulationResult& r) {
     const double upliftMm = r.maxUpliftAtEvaluatedSupports * 1e3;
     QJsonArray pantos;
@@ -54,6 +145,9 @@ QJsonObject summaryJson(const SimulationCase& c, const dynamics::SimulationResul
     }
     const double kmh = msToKmh(c.operation.speed);
     const auto& s = c.solver;
+    QJsonArray upliftSupports;
+    for (double x : c.evaluation.upliftSupports)
+        upliftSupports.append(x);
     QJsonObject out{
         {"case", QString::fromStdString(c.name)},
         {"description", QString::fromStdString(c.description)},
@@ -68,11 +162,21 @@ QJsonObject summaryJson(const SimulationCase& c, const dynamics::SimulationResul
              {"max_element_length_m", s.maxElementLength},
              {"time_step_s", r.timeStep},
              {"stable_time_step_s", r.stableTimeStep},
+             {"time_step_requested_s", s.timeStep},  // 0: chosen by the solver
+             {"implicit_mass", s.implicitMass == MassMatrix::Lumped ? "lumped" : "consistent"},
+             {"hht_alpha", s.hhtAlpha},
              {"contact_method", s.contact == ContactMethod::Lagrange ? "lagrange" : "penalty"},
-             {"contact_stiffness_N_per_m", s.contactStiffness}}},
+             {"contact_stiffness_N_per_m", s.contactStiffness},
+             {"moving_window_enabled", s.movingWindow.enabled},
+             {"output_interval_s", s.outputInterval},
+             {"snapshot_rate_hz", s.snapshotRate}}},
+        {"operation",
+         QJsonObject{{"start_x_m", c.operation.startX}, {"end_x_m", c.operation.endX}}},
         {"evaluation", QJsonObject{{"window_start_m", c.evaluation.windowStart},
                                    {"window_end_m", c.evaluation.windowEnd},
-                                   {"filter_cutoff_hz", c.evaluation.filterCutoff}}},
+                                   {"filter_cutoff_hz", c.evaluation.filterCutoff},
+                                   {"uplift_supports_m", upliftSupports}}},
+        {"verdict", verdictJson(post::assessRun(c, r))},
         {"dofs", r.dofs},
         {"steps", static_cast<double>(r.steps)},
         {"simulated_s", roundedTime(r.simulatedTime)},
@@ -80,7 +184,8 @@ QJsonObject summaryJson(const SimulationCase& c, const dynamics::SimulationResul
         {"statics_s", r.staticsSeconds},
         {"max_slack_droppers", r.maxSlackDroppers},
         {"pantographs", pantos}};
-    // The moving window (core/dynamics/moving_window.hpp): its lengths and, per support, when
+    // The moving window (core/dynamics/moving_window.hpp): its settings, its lengths and, per
+    // support, when
     // it was integrated (null: never entered / never left); outside that time the support's
     // uplift is the static (before) or frozen (after) value.
     if (s.movingWindow.enabled) {
@@ -91,7 +196,11 @@ QJsonObject summaryJson(const SimulationCase& c, const dynamics::SimulationResul
                                         {"catenary", r.supportCatenary[i] + 1},
                                         {"integrated_from_s", time(r.supportIntegratedFrom[i])},
                                         {"integrated_until_s", time(r.supportIntegratedUntil[i])}});
-        out.insert("moving_window", QJsonObject{{"ahead_m", r.windowAhead},
+        out.insert("moving_window", QJsonObject{{"enabled", true},
+                                                {"attenuation", s.movingWindow.attenuation},
+                                                {"ahead_requested_m", s.movingWindow.ahead},
+                                                {"behind_requested_m", s.movingWindow.behind},
+                                                {"ahead_m", r.windowAhead},
                                                 {"behind_m", r.windowBehind},
                                                 {"moves", r.windowMoves},
                                                 {"integrated_dofs", r.integratedDofs},

@@ -11,12 +11,20 @@
 
 #include "dynamics/simulation.hpp"
 #include "model/simulation_case.hpp"
+#include "post/verdict.hpp"
 
 namespace catenaria::db {
 
 // The EN 50318 quantities of a statistics block, named as `validate` names them.
 QJsonArray metricsJson(const post::ContactStatistics& s, double upliftMm);
 
+// The verdict (core/post/verdict.hpp) for programs: outcome, failures, the governing pantograph
+// (1-based), each pantograph's share and every check with its value, limits, utilisation, the
+// decimals the display rule shows it with, and its outcome.
+QJsonObject verdictJson(const post::Verdict& v);
+
+// Everything of a run for programs: statistics per pantograph and contact element, the verdict,
+// every setting that changes the answer (solver, operation, evaluation, moving window), timings.
 QJsonObject summaryJson(const SimulationCase& c, const dynamics::SimulationResult& r);
 
 // Rebuilds a result from the columns a catalogue stored (Catalogue::lastTimeSeries): the time

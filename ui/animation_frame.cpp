@@ -1,10 +1,13 @@
 #include "ui/animation_frame.hpp"
 #include "ui/language.hpp"
 
+#include <QFontMetricsF>
 #include <QObject>
 #include <QPainterPath>
 #include <algorithm>
 #include <cmath>
+
+#include "ui/plots/series_data.hpp"
 
 namespace catenaria::ui {
 namespace {
@@ -45,9 +48,15 @@ void drawAnimationFrame(QPainter& p, QSize size, const SimulationCase& c,
     double xa = lineA, xb = lineB;
     const double lead = snap.pantographX.empty() ? lineA : snap.pantographX.front();
     if (o.followPantograph) {
-        xa =
-            std::clamp(lead - 0.6 * o.windowLength, lineA, std::max(lineA, lineB - o.windowLength));
-        xb = xa + o.windowLength;
+        // Every pantograph in view: the window stretches to hold the whole train, with 40 % of
+        // its own length ahead of the leading one and 20 % behind the last.
+        double trail = lead;
+        for (double x : snap.pantographX)
+            trail = std::min(trail, x);
+        const double length = std::max(o.windowLength, lead - trail + 0.6 * o.windowLength);
+        xa = std::clamp(lead + 0.4 * o.windowLength - length, lineA,
+                        std::max(lineA, lineB - length));
+        xb = xa + length;
     }
     // Vertical: static heights true to scale relative to the datum plus exaggerated motion.
     const double datum = c.catenaries.front().support(0).contactHeight;
@@ -157,6 +166,10 @@ void drawAnimationFrame(QPainter& p, QSize size, const SimulationCase& c,
         p.drawLine(knee, base);
         p.drawEllipse(knee, 3, 3);
         p.fillRect(QRectF(X(x) - 30, Y(roof), 60, 6), QColor(90, 90, 90));
+        // Its number in its colour (that of its force trace below), beside the knee.
+        p.setPen(seriesColour(static_cast<int>(i)));
+        p.setFont(QFont("DejaVu Sans", 10, QFont::Bold));
+        p.drawText(QPointF(X(x) + 12, Y(0.5 * (head + roof))), QString::number(i + 1));
     }
     // Text.
     p.setPen(Qt::black);
@@ -167,14 +180,15 @@ void drawAnimationFrame(QPainter& p, QSize size, const SimulationCase& c,
                                     .arg(localNumber(lead, 1))
                                     .arg(localNumber(o.exaggeration, 0)));
 
-    // Contact-force trace of the leading pantograph, up to now.
+    // Contact-force traces of every pantograph, up to now, each in its own colour.
     const QRectF trace(40, top + 10, w - 80, h - top - 40);
     p.setPen(QPen(QColor(200, 200, 200), 1));
     p.drawRect(trace);
-    const auto& ps = r.pantographs.front();
     double fmax = 50.0;
-    for (double f : ps.totalFiltered)
-        fmax = std::max(fmax, f);
+    for (const auto& ps : r.pantographs)
+        for (double f : ps.totalFiltered)
+            if (std::isfinite(f))
+                fmax = std::max(fmax, f);
     fmax = std::ceil(fmax / 50.0) * 50.0;
     auto FY = [&](double f) { return trace.bottom() - trace.height() * f / fmax; };
     auto FX = [&](double x) {
@@ -187,26 +201,50 @@ void drawAnimationFrame(QPainter& p, QSize size, const SimulationCase& c,
         p.setPen(Qt::darkGray);
         p.drawText(QPointF(4, FY(f) + 4), localNumber(f, 0));
     }
-    QPainterPath fp;
-    bool started = false;
-    const std::size_t stride = std::max<std::size_t>(1, ps.position.size() / 1000);
-    for (std::size_t i = 0; i < ps.position.size() && r.time[i] <= snap.time; i += stride) {
-        const QPointF pt(FX(ps.position[i]), FY(std::max(0.0, ps.totalFiltered[i])));
-        if (!started)
-            fp.moveTo(pt), started = true;
-        else
-            fp.lineTo(pt);
-    }
-    p.setPen(QPen(QColor(31, 119, 180), 1.5));
-    p.drawPath(fp);
-    if (started) {
-        p.setBrush(QColor(214, 39, 40));
-        p.drawEllipse(fp.currentPosition(), 4, 4);
-        p.setBrush(Qt::NoBrush);
+    for (std::size_t n = 0; n < r.pantographs.size(); ++n) {
+        const auto& ps = r.pantographs[n];
+        QPainterPath fp;
+        bool started = false;
+        const std::size_t stride = std::max<std::size_t>(1, ps.position.size() / 1000);
+        for (std::size_t i = 0; i < ps.position.size() && r.time[i] <= snap.time; i += stride) {
+            // Only while the pantograph is on the line.
+            if (ps.position[i] < lineA || ps.position[i] > lineB ||
+                !std::isfinite(ps.totalFiltered[i]))
+                continue;
+            const QPointF pt(FX(ps.position[i]), FY(std::max(0.0, ps.totalFiltered[i])));
+            if (!started)
+                fp.moveTo(pt), started = true;
+            else
+                fp.lineTo(pt);
+        }
+        const QColor colour = seriesColour(static_cast<int>(n));
+        p.setPen(QPen(colour, 1.5));
+        p.drawPath(fp);
+        if (started) {
+            p.setBrush(colour.darker(130));
+            p.drawEllipse(fp.currentPosition(), 4, 4);
+            p.setBrush(Qt::NoBrush);
+        }
     }
     p.setPen(Qt::black);
-    p.drawText(QPointF(trace.left() + 6, trace.top() + 14),
-               QObject::tr("contact force of pantograph 1, filtered [N] along the line"));
+    const QString title =
+        r.pantographs.size() > 1
+            ? QObject::tr("contact force of each pantograph, filtered [N], along the line:")
+            : QObject::tr("contact force of pantograph 1, filtered [N] along the line");
+    p.drawText(QPointF(trace.left() + 6, trace.top() + 14), title);
+    // A key: each pantograph's number in its colour.
+    if (r.pantographs.size() > 1) {
+        double x = trace.left() + 12 + QFontMetricsF(p.font()).horizontalAdvance(title);
+        for (std::size_t n = 0; n < r.pantographs.size(); ++n) {
+            const QColor colour = seriesColour(static_cast<int>(n));
+            p.setPen(QPen(colour, 3));
+            p.drawLine(QPointF(x, trace.top() + 10), QPointF(x + 18, trace.top() + 10));
+            p.setPen(Qt::black);
+            const QString name = QObject::tr("pantograph %1").arg(n + 1);
+            p.drawText(QPointF(x + 22, trace.top() + 14), name);
+            x += 34 + QFontMetricsF(p.font()).horizontalAdvance(name);
+        }
+    }
 }
 
 }  // namespace catenaria::ui

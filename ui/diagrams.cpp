@@ -184,10 +184,31 @@ void elevation(QCustomPlot& p, const SimulationCase& c, const dynamics::Simulati
     p.yAxis->setRange(yr.lower - 0.1 * yr.size(), yr.upper + 0.25 * yr.size());
 }
 
-void distribution(QCustomPlot& p, const SimulationCase& c, const dynamics::SimulationResult& r) {
-    style(p, QObject::tr("Distribution of forces in the evaluation window"),
+void distribution(QCustomPlot& p, const SimulationCase& c, const dynamics::SimulationResult& r,
+                  int pantograph) {
+    const int count = static_cast<int>(r.pantographs.size());
+    const int i = std::clamp(pantograph, 0, std::max(0, count - 1));
+    style(p,
+          count > 1 ? QObject::tr("Distribution of forces in the evaluation window — pantograph "
+                                  "%1 of %2")
+                          .arg(i + 1)
+                          .arg(count)
+                    : QObject::tr("Distribution of forces in the evaluation window"),
           QObject::tr("contact force, filtered [N]"), QObject::tr("probability density [1/N]"));
-    const auto& ps = r.pantographs.front();
+    if (r.pantographs.empty())
+        return;
+    const auto& ps = r.pantographs[static_cast<std::size_t>(i)];
+    if (ps.totalStats.samples == 0) {
+        auto* none = new QCPItemText(&p);
+        none->position->setType(QCPItemPosition::ptAxisRectRatio);
+        none->position->setCoords(0.5, 0.5);
+        none->setText(QObject::tr("Pantograph %1 never crossed the evaluation window: no "
+                                  "distribution.")
+                          .arg(i + 1));
+        none->setFont(QFont("DejaVu Sans", 10));
+        p.legend->setVisible(false);
+        return;
+    }
     const auto& s = ps.totalStats;
     const HistogramBins hb = distributionBins(s);
     const int bins = hb.bins;
@@ -195,23 +216,26 @@ void distribution(QCustomPlot& p, const SimulationCase& c, const dynamics::Simul
     QVector<double> centres(bins), density(bins, 0.0);
     for (int k = 0; k < bins; ++k)
         centres[k] = a + (k + 0.5) * width;
-    int count = 0;
-    for (std::size_t i = 0; i < ps.totalFiltered.size(); ++i) {
-        if (ps.position[i] < c.evaluation.windowStart || ps.position[i] > c.evaluation.windowEnd)
+    int samples = 0;
+    for (std::size_t j = 0; j < ps.totalFiltered.size(); ++j) {
+        if (ps.position[j] < c.evaluation.windowStart || ps.position[j] > c.evaluation.windowEnd)
             continue;
-        const int k = static_cast<int>((ps.totalFiltered[i] - a) / width);
+        const int k = static_cast<int>((ps.totalFiltered[j] - a) / width);
         if (k >= 0 && k < bins)
             density[k] += 1.0;
-        ++count;
+        ++samples;
     }
     for (double& d : density)
-        d /= std::max(1, count) * width;
+        d /= std::max(1, samples) * width;
     auto* bars = new QCPBars(p.xAxis, p.yAxis);
     bars->setData(centres, density);
     bars->setWidth(width * 0.95);
-    bars->setBrush(QColor(31, 119, 180, 120));
-    bars->setPen(QPen(QColor(31, 119, 180)));
-    bars->setName(QObject::tr("pantograph 1, %1 samples").arg(count));
+    // In the pantograph's own colour, as on the efforts diagram.
+    QColor fill = colour(i);
+    fill.setAlpha(120);
+    bars->setBrush(fill);
+    bars->setPen(QPen(colour(i)));
+    bars->setName(QObject::tr("pantograph %1, %2 samples").arg(i + 1).arg(samples));
     auto* normal = p.addGraph();
     QVector<double> xs, ys;
     for (int k = 0; k <= 200; ++k) {
@@ -331,32 +355,29 @@ void positionTime(QCustomPlot& p, const SimulationCase& c, const dynamics::Simul
                               : QObject::tr("pantograph %1 mass %2").arg(i + 1).arg(m + 1));
         }
     }
-    // Contact wire at the supports of the evaluation (uplift above the static state).
+    // The contact wire's uplift (above its static state) at the supports chosen on the
+    // Evaluation page (c.evaluation.upliftSupports): one trace each, in its own style.
+    static const QColor kSupportColours[] = {QColor(90, 90, 90), QColor(140, 86, 75),
+                                             QColor(150, 150, 20), QColor(23, 190, 207),
+                                             QColor(148, 103, 189)};
+    static const Qt::PenStyle kSupportStyles[] = {Qt::DotLine, Qt::DashDotLine, Qt::DashDotDotLine,
+                                                  Qt::DashLine, Qt::DotLine};
     int shown = 0;
-    for (std::size_t s = 0; s < r.supportX.size() && shown < 3; ++s) {
-        if (r.supportX[s] <= r.pantographs.front().position.front() || r.supportUplift[s].empty())
-            continue;
-        double peak = 0.0;
-        for (double u : r.supportUplift[s])
-            peak = std::max(peak, u);
-        if (peak < 1e-4)
-            continue;
-        std::vector<double> y;
-        for (double u : r.supportUplift[s])
-            y.push_back(u * 1e3);
-        // One style per support trace: grey dots, brown dash-dots, olive dash-dot-dots.
-        static const QColor kSupportColours[] = {QColor(90, 90, 90), QColor(140, 86, 75),
-                                                 QColor(150, 150, 20)};
-        static const Qt::PenStyle kSupportStyles[] = {Qt::DotLine, Qt::DashDotLine,
-                                                      Qt::DashDotDotLine};
-        auto* g = p.addGraph();
-        addDecimated(g, t, y);
-        g->setPen(QPen(kSupportColours[shown % 3], 1.4, kSupportStyles[shown % 3]));
-        g->setName(
-            QObject::tr("contact-wire uplift at support x = %1 m").arg(localNumber(r.supportX[s])));
-        ++shown;
-        s += 2;  // every third support, to keep the legend short
-    }
+    for (double xs : c.evaluation.upliftSupports)
+        for (std::size_t s = 0; s < r.supportX.size(); ++s) {
+            if (std::abs(r.supportX[s] - xs) > 1e-3 || s >= r.supportUplift.size() ||
+                r.supportUplift[s].empty())
+                continue;
+            std::vector<double> y;
+            for (double u : r.supportUplift[s])
+                y.push_back(u * 1e3);
+            auto* g = p.addGraph();
+            addDecimated(g, t, y);
+            g->setPen(QPen(kSupportColours[shown % 5], 1.4, kSupportStyles[shown % 5]));
+            g->setName(QObject::tr("uplift at the support x = %1 m").arg(localNumber(xs, 1)));
+            ++shown;
+            break;  // overlapping catenaries: the first support at that x
+        }
     p.rescaleAxes();
     // Space–time colour map of the running contact wire's uplift.
     if (r.snapshots.empty() || r.grids.empty())
@@ -464,7 +485,7 @@ void resetLayout(QCustomPlot& plot) {
 }  // namespace
 
 void drawDiagram(QCustomPlot& plot, Diagram d, const SimulationCase& c,
-                 const dynamics::SimulationResult& r) {
+                 const dynamics::SimulationResult& r, int pantograph) {
     resetLayout(plot);
     switch (d) {
         case Diagram::Efforts:
@@ -474,7 +495,7 @@ void drawDiagram(QCustomPlot& plot, Diagram d, const SimulationCase& c,
             elevation(plot, c, r);
             break;
         case Diagram::Distribution:
-            distribution(plot, c, r);
+            distribution(plot, c, r, pantograph);
             break;
         case Diagram::EffortElevation:
             effortElevation(plot, c, r);
@@ -527,6 +548,20 @@ QStringList exportDiagrams(const SimulationCase& c, const dynamics::SimulationRe
         const QString stem = QDir(dir).filePath(diagramFileStem(d));
         const int h = d == Diagram::PositionTime ? height * 3 / 2 : height;
         if (!plot.savePng(stem + ".png", width, h) || !plot.savePdf(stem + ".pdf", width, h)) {
+            if (error)
+                *error = QObject::tr("%1: the diagram cannot be written.").arg(stem);
+            return files;
+        }
+        files << stem + ".png" << stem + ".pdf";
+    }
+    // The distribution of every further pantograph: distribution_pantograph_2.png, …
+    for (std::size_t p = 1; p < r.pantographs.size(); ++p) {
+        drawDiagram(plot, Diagram::Distribution, c, r, static_cast<int>(p));
+        const QString stem = QDir(dir).filePath(QStringLiteral("%1_pantograph_%2")
+                                                    .arg(diagramFileStem(Diagram::Distribution))
+                                                    .arg(p + 1));
+        if (!plot.savePng(stem + ".png", width, height) ||
+            !plot.savePdf(stem + ".pdf", width, height)) {
             if (error)
                 *error = QObject::tr("%1: the diagram cannot be written.").arg(stem);
             return files;

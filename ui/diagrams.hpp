@@ -38,8 +38,10 @@ void drawNotRun(QCustomPlot& plot, Diagram d);
 QString notRunText();
 
 // Fills `plot` (cleared first) with the diagram. The plot keeps no reference to the result.
+// The distribution of forces is that of `pantograph` (0-based; its title names it when the
+// train has more than one); the other diagrams draw every pantograph.
 void drawDiagram(QCustomPlot& plot, Diagram d, const SimulationCase& c,
-                 const dynamics::SimulationResult& r);
+                 const dynamics::SimulationResult& r, int pantograph = 0);
 
 // The bins of the distribution diagram for statistics s: `bins` bins of equal width from lower
 // to upper (N), covering Fm ± 3σ and the extremes with a margin.
@@ -50,8 +52,9 @@ struct HistogramBins {
 };
 HistogramBins distributionBins(const post::ContactStatistics& s);
 
-// Writes <stem>.png and <stem>.pdf of every diagram into dir (width × height pixels). Returns
-// the files written; on failure sets *error.
+// Writes <stem>.png and <stem>.pdf of every diagram into dir (width × height pixels), and for
+// every pantograph after the first distribution_pantograph_<n>.png/.pdf. Returns the files
+// written; on failure sets *error.
 QStringList exportDiagrams(const SimulationCase& c, const dynamics::SimulationResult& r,
                            const QString& dir, int width, int height, QString* error);
 

@@ -2,6 +2,7 @@
 
 #include <qcustomplot.h>
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -11,6 +12,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSlider>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -26,6 +28,7 @@
 #include "ui/plots/plot_interaction.hpp"
 #include "ui/results/comparison_table.hpp"
 #include "ui/results/run_list.hpp"
+#include "ui/results/run_settings.hpp"
 #include "ui/results/verdict_text.hpp"
 
 namespace catenaria::ui {
@@ -79,7 +82,34 @@ ResultsWindow::ResultsWindow(QWidget* parent) : QWidget(parent) {
         // to grow past the screen (QCustomPlot's own minimum is that of its widest element).
         m_plots[i]->setMinimumSize(360, 260);
         m_plots[i]->setObjectName(QString("diagram_%1").arg(diagramFileStem(kAllDiagrams[i])));
-        m_tabs->addTab(m_plots[i], diagramTitle(kAllDiagrams[i]));
+        QWidget* page = m_plots[i];
+        if (kAllDiagrams[i] == Diagram::Distribution) {
+            // The distribution is one pantograph's: a choice above it when there are several.
+            page = new QWidget;
+            auto* pv = new QVBoxLayout(page);
+            pv->setContentsMargins(0, 0, 0, 0);
+            m_distributionRow = new QWidget;
+            auto* row = new QHBoxLayout(m_distributionRow);
+            row->setContentsMargins(6, 4, 6, 0);
+            m_distributionChoice = new QComboBox;
+            m_distributionChoice->setObjectName("distributionPantograph");
+            m_distributionChoice->setToolTip(
+                tr("The pantograph whose contact force distribution is shown; after a run, the "
+                   "one that governs the verdict."));
+            auto* label = new QLabel(tr("Distribution of the contact force of"));
+            label->setBuddy(m_distributionChoice);
+            row->addWidget(label);
+            row->addWidget(m_distributionChoice);
+            row->addStretch();
+            pv->addWidget(m_distributionRow);
+            pv->addWidget(m_plots[i], 1);
+            m_distributionRow->hide();
+            connect(m_distributionChoice, &QComboBox::currentIndexChanged, this, [this, i] {
+                if (m_result)
+                    drawOne(i);
+            });
+        }
+        m_tabs->addTab(page, diagramTitle(kAllDiagrams[i]));
         PlotInteraction::attach(m_plots[i]);
     }
     auto* statsPage = new QWidget;
@@ -229,6 +259,8 @@ void ResultsWindow::setRun(const SimulationCase& c,
     m_computedAt = computedAt;
     fillInputs();
     setWindowTitle(tr("Results — %1").arg(QString::fromStdString(c.name)));
+    m_newRun = true;
+    fillStatistics();  // the verdict first: the distribution shows its governing pantograph
     m_label = ui::runLabel(QString::fromStdString(c.name), msToKmh(c.operation.speed),
                            computedAt.isValid() ? computedAt : QDateTime::currentDateTime());
     m_runList->refresh();  // a new run was stored with its case
@@ -239,7 +271,6 @@ void ResultsWindow::setRun(const SimulationCase& c,
             compareMeasurement(kept.path, kept.record, m_case, *m_result, /*error=*/nullptr);
     }
     drawAll();
-    fillStatistics();
     showMeasurement();
     m_animation->setRun(&m_case, m_result.get());
     m_scrub->setRange(0, std::max(0, m_animation->frameCount() - 1));
@@ -266,8 +297,29 @@ void ResultsWindow::drawPrevious() {
     p->replot();
 }
 
+int ResultsWindow::distributionPantograph() const {
+    return std::max(0, m_distributionChoice->currentIndex());
+}
+
+void ResultsWindow::fillDistributionChoice(bool toGoverning) {
+    const int n = m_result ? static_cast<int>(m_result->pantographs.size()) : 0;
+    const int keep = m_distributionChoice->currentIndex();
+    const QSignalBlocker block(m_distributionChoice);
+    m_distributionChoice->clear();
+    for (int p = 0; p < n; ++p)
+        m_distributionChoice->addItem(p == m_verdict.governing && n > 1
+                                          ? tr("pantograph %1 (governs the verdict)").arg(p + 1)
+                                          : tr("pantograph %1").arg(p + 1));
+    const int chosen =
+        toGoverning || keep < 0 || keep >= n ? std::max(0, m_verdict.governing) : keep;
+    m_distributionChoice->setCurrentIndex(std::min(chosen, n - 1));
+    m_distributionRow->setVisible(n > 1);
+}
+
 void ResultsWindow::fillStatistics() {
     m_verdict = post::assessRun(m_case, *m_result);
+    fillDistributionChoice(m_newRun);
+    m_newRun = false;
     m_verdictSummary->setText(verdictSummary(m_verdict));
     m_verdictSummary->setStyleSheet(m_verdict.passed() ? "color: #1b5e20; font-weight: bold;"
                                                        : "color: #b00020; font-weight: bold;");
@@ -279,7 +331,7 @@ void ResultsWindow::fillStatistics() {
         q->setData(Qt::UserRole, static_cast<int>(c.quantity));
         auto* p = new QTableWidgetItem(pantographLabel(c.pantograph));
         p->setData(Qt::UserRole, c.pantograph);
-        auto* value = new QTableWidgetItem(quantityValue(c.quantity, c.value));
+        auto* value = new QTableWidgetItem(checkValue(c));
         value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         auto* criterion = new QTableWidgetItem(criterionText(c, kmh));
         criterion->setToolTip(criterion->text());
@@ -366,17 +418,10 @@ void ResultsWindow::fillInputs() {
                                        .arg(esc(m_case.train[i].type.name))
                                        .arg(localNumber(m_case.train[i].offset, 1))
                                        .arg(localNumber(m_case.train[i].type.staticForce, 0)));
-    html += "<br><br><b>" + tr("Run") + "</b><br>" +
-            tr("from %1 m to %2 m, evaluation window %3–%4 m, filter 0–%5 Hz")
-                .arg(localNumber(m_case.operation.startX, 1))
-                .arg(localNumber(m_case.operation.endX, 1))
-                .arg(localNumber(m_case.evaluation.windowStart, 1))
-                .arg(localNumber(m_case.evaluation.windowEnd, 1))
-                .arg(localNumber(m_case.evaluation.filterCutoff, 0));
-    if (m_result)
-        html += "<br>" + tr("time step %1 ms, elements ≤ %2 m")
-                             .arg(localNumber(m_result->timeStep * 1e3, 3, 'g'))
-                             .arg(localNumber(m_case.solver.maxElementLength, 3, 'g'));
+    // Every setting that changes the answer (ui/results/run_settings.hpp), one per line.
+    html += "<br><br><b>" + tr("Run settings") + "</b>";
+    for (const RunSetting& s : runSettings(m_case, m_result.get()))
+        html += "<br>" + s.label.toHtmlEscaped() + ": " + s.value.toHtmlEscaped();
     m_inputs->setText(html);
 }
 

@@ -7,7 +7,9 @@
 // Object names for tests: "statisticsTable" (one row per check; column kVerdictColumn holds
 // the outcome word, its Qt::UserRole data is "pass" or "fail"; column 0's UserRole the
 // post::Quantity as int, column 1's the 0-based pantograph, -1 = line-wide),
-// "verdictSummary" (label), "reportedTable" (values without a criterion), "runInputs" (label).
+// "verdictSummary" (label), "reportedTable" (values without a criterion), "runInputs" (label:
+// the run's inputs and every setting that changes the answer, ui/results/run_settings.hpp),
+// "distributionPantograph" (the pantograph of the distribution diagram).
 #pragma once
 
 #include <QDateTime>
@@ -23,6 +25,7 @@
 #include "ui/results/compared_run.hpp"
 #include "ui/results/measurement_loaded.hpp"
 
+class QComboBox;
 class QLabel;
 class QTabWidget;
 class QTableWidget;
@@ -92,6 +95,10 @@ class ResultsWindow : public QWidget {
     RunList* runList() const { return m_runList; }
     ComparisonTable* comparisonTable() const { return m_comparison; }
     QCustomPlot* plot(int i) const { return m_plots[i]; }
+    // The pantograph the distribution of forces shows (combo box "distributionPantograph" above
+    // that diagram, shown with two pantographs or more; the governing one after each run).
+    QComboBox* distributionChoice() const { return m_distributionChoice; }
+    int distributionPantograph() const;
     QTableWidget* statistics() const { return m_stats; }
     QTableWidget* reported() const { return m_reported; }
     const post::Verdict& verdict() const { return m_verdict; }
@@ -126,6 +133,8 @@ class ResultsWindow : public QWidget {
     void showMeasurement();
     void loadTickedRuns(const QList<qint64>& ids);
     void drawAll();
+    void drawOne(int diagram);
+    void fillDistributionChoice(bool toGoverning);
     void drawPrevious();
     void fillStatistics();
     void fillInputs();
@@ -158,6 +167,9 @@ class ResultsWindow : public QWidget {
     QLabel* m_measurementTitle = nullptr;
     QPushButton* m_removeMeasurement = nullptr;
     QList<QPushButton*> m_exports;
+    QComboBox* m_distributionChoice = nullptr;
+    QWidget* m_distributionRow = nullptr;
+    bool m_newRun = false;  // the next fillStatistics() selects the governing pantograph
 };
 
 }  // namespace catenaria::ui

@@ -1,6 +1,8 @@
 // catenaria-cli run --case <name|file.json> [--out DIR] [--report] [--video] [--json]
-// Runs any case and writes into DIR (default ./out/<case>): summary.json, CSV time series, the
-// five diagrams as PNG and PDF, and with the flags report.pdf and animation.mp4. The report's
+// Runs any case and writes into DIR (default ./out/<case>): summary.json (statistics, the verdict
+// of every pantograph with the governing one, every run setting), CSV time series, the five
+// diagrams as PNG and PDF (and the distribution of every further pantograph), and with the
+// flags report.pdf and animation.mp4. The report's
 // title block is the GUI's (QSettings "report/…"), each field overridable by an option; its
 // language the GUI's, or --language.
 #include <unistd.h>
@@ -21,6 +23,7 @@
 #include "dynamics/run_estimate.hpp"
 #include "dynamics/simulation.hpp"
 #include "model/validation.hpp"
+#include "post/verdict.hpp"
 #include "ui/diagrams.hpp"
 #include "ui/export/report_pdf.hpp"
 #include "ui/language.hpp"
@@ -202,6 +205,15 @@ int commandRun(int argc, char** argv) {
     }
     std::printf("  largest uplift at the evaluated supports: %.1f mm\n",
                 r.maxUpliftAtEvaluatedSupports * 1e3);
+    // The verdict (summary.json "verdict"), every pantograph judged, the governing one named.
+    const post::Verdict verdict = post::assessRun(c, r);
+    std::printf("  verdict: %s, %d of %zu checks fail", verdict.passed() ? "pass" : "FAIL",
+                verdict.failures(), verdict.checks.size());
+    for (const post::PantographVerdict& p : verdict.pantographs)
+        std::printf("; pantograph %d: %d of %d fail", p.pantograph + 1, p.failures, p.checks);
+    if (verdict.governing >= 0)
+        std::printf("; governing pantograph %d", verdict.governing + 1);
+    std::printf("\n");
     std::printf("Wrote %s: summary.json, contact_force.csv, motion.csv, %lld diagram files",
                 qPrintable(QDir(out).path()), static_cast<long long>(diagrams.size()));
     if (a.flag("--report"))

@@ -9,6 +9,13 @@
 namespace catenaria::post {
 namespace {
 
+bool within(double value, double lower, double upper, bool lowerStrict) {
+    // Limits are stated to the digits given: a value on a bound passes (unless strict).
+    constexpr double eps = 1e-9;
+    const bool aboveLower = lowerStrict ? value > lower : value >= lower - eps;
+    return aboveLower && value <= upper + eps;
+}
+
 bool same(double a, double b, double rel = 1e-9) {
     return std::abs(a - b) <= rel * std::max({1.0, std::abs(a), std::abs(b)});
 }
@@ -110,17 +117,53 @@ Check judged(Quantity q, Basis b, int pantograph, double value, double lower, do
     c.lower = lower;
     c.upper = upper;
     c.lowerStrict = lowerStrict;
-    // Limits are stated to the digits given: a value on a bound passes (unless strict).
-    constexpr double eps = 1e-9;
-    const bool aboveLower = lowerStrict ? value > lower : value >= lower - eps;
-    c.outcome = aboveLower && value <= upper + eps ? Outcome::Pass : Outcome::Fail;
+    c.outcome = within(value, lower, upper, lowerStrict) ? Outcome::Pass : Outcome::Fail;
+    if (b != Basis::En50318Range && std::isfinite(upper) && upper > 0.0)
+        c.utilisation = value / upper;
     return c;
 }
 
 }  // namespace
 
+int usualDecimals(Quantity q) {
+    switch (q) {
+        case Quantity::Uplift:
+            return 1;
+        case Quantity::ContactLoss:
+            return 3;
+        default:
+            return 2;
+    }
+}
+
+double roundedTo(double x, int decimals) {
+    if (!std::isfinite(x))
+        return x;
+    const double scale = std::pow(10.0, decimals);
+    return std::round(x * scale) / scale;
+}
+
+int shownDecimals(const Check& c) {
+    constexpr int kMost = 6;
+    int d = usualDecimals(c.quantity);
+    for (; d < kMost; ++d) {
+        const bool shownPass = within(roundedTo(c.value, d), roundedTo(c.lower, d),
+                                      roundedTo(c.upper, d), c.lowerStrict);
+        if (shownPass == c.passed())
+            break;
+    }
+    return d;
+}
+
 bool Verdict::passed() const {
     return failures() == 0;
+}
+
+const PantographVerdict* Verdict::governingPantograph() const {
+    for (const PantographVerdict& p : pantographs)
+        if (p.pantograph == governing)
+            return &p;
+    return nullptr;
 }
 
 int Verdict::failures() const {
@@ -189,6 +232,9 @@ Verdict assessRun(const SimulationCase& c, const dynamics::SimulationResult& r,
                                   -kUnbounded, 0.3 * s.mean));
         v.checks.push_back(judged(Quantity::StatisticalMinimum, Basis::En50367StatMin, i, s.statMin,
                                   0.0, kUnbounded, true));
+        // Fm − 3σ > 0 is 3σ < Fm: that ratio is how much of the margin is used.
+        v.checks.back().utilisation =
+            s.mean > 0.0 ? 3.0 * s.sigma / s.mean : std::numeric_limits<double>::infinity();
         v.checks.push_back(
             judged(Quantity::ContactLoss, Basis::TsiArcing, i, s.lossPercent, -kUnbounded, nq));
         if (!v.en50318Reference || p > 0) {
@@ -203,6 +249,33 @@ Verdict assessRun(const SimulationCase& c, const dynamics::SimulationResult& r,
                                   -kUnbounded, options.upliftSpace * 1e3 / 2.0));
     else if (!v.en50318Reference)
         v.reported.push_back({Quantity::Uplift, -1, upliftMm});
+
+    // Each evaluated pantograph's share, and the governing one.
+    for (std::size_t p = 0; p < r.pantographs.size(); ++p) {
+        const int i = static_cast<int>(p);
+        if (std::find(v.notEvaluated.begin(), v.notEvaluated.end(), i) != v.notEvaluated.end())
+            continue;
+        PantographVerdict pv;
+        pv.pantograph = i;
+        for (std::size_t k = 0; k < v.checks.size(); ++k) {
+            const Check& c = v.checks[k];
+            if (c.pantograph != i)
+                continue;
+            ++pv.checks;
+            pv.failures += c.passed() ? 0 : 1;
+            if (!std::isnan(c.utilisation) && (pv.decisive < 0 || c.utilisation > pv.utilisation)) {
+                pv.utilisation = c.utilisation;
+                pv.decisive = static_cast<int>(k);
+            }
+        }
+        v.pantographs.push_back(pv);
+    }
+    const PantographVerdict* worst = nullptr;
+    for (const PantographVerdict& pv : v.pantographs)
+        if (!worst || pv.failures > worst->failures ||
+            (pv.failures == worst->failures && pv.utilisation > worst->utilisation))
+            worst = &pv;
+    v.governing = worst ? worst->pantograph : -1;
     return v;
 }
 

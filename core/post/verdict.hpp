@@ -58,7 +58,32 @@ struct Check {
     double upper = kUnbounded;
     bool lowerStrict = false;  // ... with value > lower instead of ≥ (Fm − 3σ > 0)
     Outcome outcome = Outcome::Fail;
+    // How much of its limit the value uses (EN 50367 / TSI checks): value / limit for an upper
+    // limit (Fm / Fm,max, σ / 0.3·Fm, loss / NQ, S0 / (space / 2)), 3σ / Fm for Fm − 3σ > 0;
+    // above 1 the check fails. NaN for the EN 50318 ranges (a range, not a limit).
+    double utilisation = std::numeric_limits<double>::quiet_NaN();
     bool passed() const { return outcome == Outcome::Pass; }
+};
+
+// The display rule (docs/criteria.md, "Digits shown"): the verdict judges the value as
+// computed; a value and its computed limits are shown with the quantity's usual decimals
+// (forces 2, uplift 1, loss of contact 3), and with more — up to 6 — when at those the shown
+// value compared with the shown limit would read another outcome than the verdict's
+// (uplift 55.04 mm against ≤ 55 mm is shown "55.04", never "55.0").
+int usualDecimals(Quantity q);
+int shownDecimals(const Check& c);
+// x rounded to `decimals` decimals (half away from zero), as the display shows it.
+double roundedTo(double x, int decimals);
+
+// One pantograph's share of the verdict.
+struct PantographVerdict {
+    int pantograph = 0;  // 0-based
+    int checks = 0;      // its checks (line-wide ones excluded)
+    int failures = 0;
+    // Its largest utilisation (Check::utilisation) and the index in Verdict::checks of the
+    // check that has it (-1 when none has one).
+    double utilisation = 0.0;
+    int decisive = -1;
 };
 
 // A quantity shown beside the checks without a criterion of its own for this case (e.g. the
@@ -82,8 +107,15 @@ struct Verdict {
     std::vector<int> notEvaluated;
     std::vector<Check> checks;
     std::vector<Reported> reported;
+    // Every evaluated pantograph, in train order, and the one that governs (index into the
+    // train, -1 when none was evaluated): the pantograph with the most failed checks; among
+    // equals, the one with the largest utilisation — the one closest to (or furthest past) a
+    // limit. With one pantograph, that one.
+    std::vector<PantographVerdict> pantographs;
+    int governing = -1;
     bool passed() const;  // every check passes
     int failures() const;
+    const PantographVerdict* governingPantograph() const;
 };
 
 // EN 50367 / TSI upper limit of the mean contact force on AC lines, N (v in km/h):

@@ -223,3 +223,67 @@ TEST_CASE("a trailing pantograph that never crosses the window is warned of and 
     }));
     CHECK(post::assessRun(c, resultLike250(2)).checks.size() == 8);
 }
+
+TEST_CASE("the display rule shows the digits that decide a check", "[core][verdict]") {
+    // The EN 50318 uplift range 48–55 mm: 55.04 mm fails, and at one decimal ("55.0") it would
+    // read as a pass — two decimals are shown.
+    post::Check uplift;
+    uplift.quantity = Quantity::Uplift;
+    uplift.value = 55.04;
+    uplift.lower = 48.0;
+    uplift.upper = 55.0;
+    uplift.outcome = post::Outcome::Fail;
+    CHECK(post::shownDecimals(uplift) == 2);
+    uplift.value = 55.4;  // "55.4" already reads as outside
+    CHECK(post::shownDecimals(uplift) == 1);
+    uplift.value = 54.96;  // a pass that "55.0" also reads as a pass
+    uplift.outcome = post::Outcome::Pass;
+    CHECK(post::shownDecimals(uplift) == 1);
+    // σ just below a computed limit: the limit's digits too.
+    post::Check sigma;
+    sigma.quantity = Quantity::StandardDeviation;
+    sigma.value = 34.8249;
+    sigma.upper = 34.8251;
+    sigma.outcome = post::Outcome::Pass;
+    CHECK(post::shownDecimals(sigma) == 2);  // 34.82 ≤ 34.83
+    sigma.value = 34.8253;
+    sigma.outcome = post::Outcome::Fail;
+    CHECK(post::shownDecimals(sigma) == 4);  // 34.8253 > 34.8251
+    // Fm − 3σ > 0 strictly: 0.004 N passes, "0.00" would not.
+    post::Check statMin;
+    statMin.quantity = Quantity::StatisticalMinimum;
+    statMin.value = 0.004;
+    statMin.lower = 0.0;
+    statMin.lowerStrict = true;
+    statMin.outcome = post::Outcome::Pass;
+    CHECK(post::shownDecimals(statMin) == 3);
+    CHECK(post::roundedTo(55.04, 1) == Approx(55.0));
+    CHECK(post::roundedTo(-0.125, 2) == Approx(-0.13));
+}
+
+TEST_CASE("every pantograph is judged and the governing one named", "[core][verdict]") {
+    SimulationCase c = en50318ShortLine(280.0);
+    c.train.push_back(c.train.front());
+    c.train.back().offset = 200.0;
+    dynamics::SimulationResult r = resultLike250(2);
+    // The trailing pantograph: σ above 0.3·Fm and a loss of contact above 0.2 %.
+    r.pantographs[1].totalStats.sigma = 42.5;
+    r.pantographs[1].totalStats.statMin = 116.1 - 3 * 42.5;
+    r.pantographs[1].totalStats.lossPercent = 0.68;
+    const post::Verdict v = post::assessRun(c, r);
+    REQUIRE(v.pantographs.size() == 2u);
+    CHECK(v.pantographs[0].failures == 0);
+    CHECK(v.pantographs[1].failures == 3);  // σ, Fm − 3σ, loss
+    CHECK(v.governing == 1);
+    REQUIRE(v.governingPantograph());
+    CHECK(v.governingPantograph()->utilisation == Approx(0.68 / 0.2));
+    CHECK(v.checks[v.governingPantograph()->decisive].quantity == Quantity::ContactLoss);
+    // Both passing: the one nearer a limit governs (larger σ / 0.3·Fm).
+    r.pantographs[1].totalStats = r.pantographs[0].totalStats;
+    r.pantographs[0].totalStats.sigma = 33.0;
+    r.pantographs[0].totalStats.statMin = 116.1 - 3 * 33.0;
+    const post::Verdict both = post::assessRun(c, r);
+    CHECK(both.passed());
+    CHECK(both.governing == 0);
+    CHECK(both.governingPantograph()->utilisation == Approx(33.0 / (0.3 * 116.1)));
+}

@@ -93,7 +93,7 @@ ReportFigure renderFigure(QCustomPlot& plot, double widthMm, double heightMm, do
 
 double ReportFigures::smallestFontPt() const {
     double least = std::numeric_limits<double>::infinity();
-    for (const QList<ReportFigure>* list : {&elasticity, &diagrams})
+    for (const QList<ReportFigure>* list : {&elasticity, &diagrams, &distributions})
         for (const ReportFigure& f : *list)
             least = std::min(least, f.smallestFontPt);
     return std::isfinite(least) ? least : 0.0;
@@ -130,6 +130,14 @@ ReportFigures renderReportFigures(const SimulationCase& c, const dynamics::Simul
         ReportFigure f = renderFigure(plot, textWidthMm, d == Diagram::PositionTime ? 150.0 : 92.0);
         f.caption = diagramTitle(d);
         figures.diagrams << f;
+    }
+    for (std::size_t p = 0; r.pantographs.size() > 1 && p < r.pantographs.size(); ++p) {
+        drawDiagram(plot, Diagram::Distribution, c, r, static_cast<int>(p));
+        if (measurement && p == 0)
+            overlayMeasurement(plot, Diagram::Distribution, c, r, *measurement);
+        ReportFigure f = renderFigure(plot, textWidthMm, 80.0);
+        f.caption = diagramTitle(Diagram::Distribution);
+        figures.distributions << f;
     }
     return figures;
 }

@@ -36,8 +36,11 @@ ReportFigure renderFigure(QCustomPlot& plot, double widthMm, double heightMm, do
 double smallestFontPt(QCustomPlot& plot);
 
 struct ReportFigures {
-    QList<ReportFigure> elasticity;                          // per catenary
-    QList<ReportFigure> diagrams;                            // in kAllDiagrams order
+    QList<ReportFigure> elasticity;  // per catenary
+    QList<ReportFigure> diagrams;    // in kAllDiagrams order
+    // With two pantographs or more: the distribution of forces of each (diagrams holds the
+    // first's too); empty with one.
+    QList<ReportFigure> distributions;
     std::vector<statics::ElasticityCurve> elasticityCurves;  // per catenary (figures' data)
     double smallestFontPt() const;
 };

@@ -125,6 +125,39 @@ void addDiagrams(ReportLayout& layout, const ReportContext& ctx, int section) {
         if (k >= ctx.figures.diagrams.size())
             break;
         const ReportFigure& f = ctx.figures.diagrams[k++];
+        if (d == Diagram::Distribution && ctx.figures.distributions.size() > 1) {
+            // One figure per pantograph, each with its own statistics and verdict.
+            const auto& figs = ctx.figures.distributions;
+            const double mm = layout.width() / layout.mm(1) * figs[0].image.height() /
+                              std::max(1, figs[0].image.width());
+            layout.heading(QObject::tr("%1.%2 %3").arg(section).arg(k).arg(diagramTitle(d)), 2,
+                           mm + 6);
+            for (int p = 0; p < figs.size(); ++p) {
+                const auto& s = ctx.r.pantographs[static_cast<std::size_t>(p)].totalStats;
+                QString verdict;
+                for (const post::PantographVerdict& pv : ctx.verdict.pantographs)
+                    if (pv.pantograph == p)
+                        verdict = pv.failures == 0
+                                      ? QObject::tr("all its %1 checks pass").arg(pv.checks)
+                                      : QObject::tr("%1 of its %2 checks FAIL")
+                                            .arg(pv.failures)
+                                            .arg(pv.checks);
+                if (p == ctx.verdict.governing)
+                    verdict += QObject::tr("; it governs the verdict");
+                layout.figure(figs[p].image,
+                              QObject::tr("Figure %1.%2.%3 — Pantograph %4: %5 Fm %6 N, σ %7 N "
+                                          "(%8).")
+                                  .arg(section)
+                                  .arg(k)
+                                  .arg(p + 1)
+                                  .arg(p + 1)
+                                  .arg(caption(d, ctx))
+                                  .arg(localNumber(s.mean, 2))
+                                  .arg(localNumber(s.sigma, 2))
+                                  .arg(verdict));
+            }
+            continue;
+        }
         // The heading stays with its figure.
         const double figureMm =
             layout.width() / layout.mm(1) * f.image.height() / std::max(1, f.image.width());

@@ -5,6 +5,7 @@
 #include <QObject>
 #include <QPainter>
 
+#include "ui/results/run_settings.hpp"
 #include "ui/results/verdict_text.hpp"
 
 namespace catenaria::ui {
@@ -69,6 +70,9 @@ void addVerdictPage(ReportLayout& layout, const ReportContext& ctx,
                          .arg(localNumber(ctx.c.evaluation.windowStart))
                          .arg(localNumber(ctx.c.evaluation.windowEnd)),
                      9);
+    // Every setting that changes the answer, beside the verdict it gave.
+    layout.paragraph(
+        QObject::tr("Run settings: %1.").arg(runSettingsLine(runSettings(ctx.c, &ctx.r))), 8.5);
     ReportTable t;
     t.header = QStringList{QObject::tr("quantity"), QObject::tr("pantograph"),
                            QObject::tr("computed value"), QObject::tr("criterion"),
@@ -76,7 +80,7 @@ void addVerdictPage(ReportLayout& layout, const ReportContext& ctx,
     t.rightAligned = {1, 2};
     for (const post::Check& k : ctx.verdict.checks) {
         t.rows << QStringList{quantityName(k.quantity), pantographLabel(k.pantograph),
-                              quantityValue(k.quantity, k.value), criterionText(k, ctx.speedKmh()),
+                              checkValue(k), criterionText(k, ctx.speedKmh()),
                               outcomeWord(k.outcome)};
         t.fills << QList<QColor>{QColor(), QColor(), QColor(), QColor(), outcomeColour(k.outcome)};
     }

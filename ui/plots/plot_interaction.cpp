@@ -12,6 +12,7 @@
 #include <QKeyEvent>
 #include <QMenu>
 #include <QMessageBox>
+#include <QResizeEvent>
 #include <QTextStream>
 #include <algorithm>
 #include <cmath>
@@ -116,6 +117,7 @@ QCPAxisRect* PlotInteraction::mainRect() const {
 
 void PlotInteraction::setHome() {
     m_limits.clear();
+    fitLegendColumns(*m_plot, m_plot->width());
     for (QCPAxisRect* rect : m_plot->axisRects()) {
         RectLimits l;
         l.rect = rect;
@@ -380,8 +382,22 @@ bool PlotInteraction::exportImage(const QString& path, int width, int height, QS
     return ok;
 }
 
+void fitLegendColumns(QCustomPlot& plot, int width) {
+    QCPLegend* legend = plot.legend;
+    if (!legend || !legend->visible() || width <= 0 || legend->itemCount() == 0)
+        return;
+    for (int wrap = 3; wrap >= 1; --wrap) {
+        legend->setWrap(wrap);
+        legend->setFillOrder(legend->fillOrder(), true);
+        if (wrap == 1 || legend->minimumOuterSizeHint().width() <= width - 16)
+            break;
+    }
+}
+
 bool PlotInteraction::eventFilter(QObject* watched, QEvent* event) {
     if (watched == m_plot) {
+        if (event->type() == QEvent::Resize)
+            fitLegendColumns(*m_plot, static_cast<QResizeEvent*>(event)->size().width());
         if (event->type() == QEvent::KeyPress &&
             static_cast<QKeyEvent*>(event)->key() == Qt::Key_Home) {
             resetView();

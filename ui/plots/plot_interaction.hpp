@@ -26,6 +26,11 @@
 
 namespace catenaria::ui {
 
+// The legend in as many columns (at most 3) as fit `width` pixels, so that no entry is cut
+// (a plot narrower than its legend would clip its right-hand entries). PlotInteraction calls it
+// on every resize and redraw of its plot.
+void fitLegendColumns(QCustomPlot& plot, int width);
+
 class PlotInteraction : public QObject {
     Q_OBJECT
   public:

@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "post/verdict.hpp"
+#include "ui/results/run_settings.hpp"
 #include "ui/results/verdict_text.hpp"
 
 namespace catenaria::ui {
@@ -55,19 +56,27 @@ QTableWidgetItem* number(double v, int decimals, bool delta = false) {
 
 // Marks `item` (a run's value) with that run's verdict on quantity q of pantograph p (0-based,
 // -1 line-wide): fails if any of its checks fails; unmarked when no check judges it.
-void markVerdict(QTableWidgetItem* item, const post::Verdict& v, post::Quantity q, int p) {
+// The value is shown with the digits its checks need to read their outcome (post::shownDecimals,
+// docs/criteria.md), never fewer than the table's own.
+void markVerdict(QTableWidgetItem* item, const post::Verdict& v, post::Quantity q, int p,
+                 int decimals) {
     QStringList criteria;
     bool judged = false, failed = false;
+    int shown = decimals;
     for (const post::Check& c : v.checks)
         if (c.quantity == q && c.pantograph == p) {
             judged = true;
             failed |= !c.passed();
-            criteria << outcomeWord(c.outcome) + ": " + criterionText(c, v.speedKmh);
+            shown = std::max(shown, post::shownDecimals(c));
+            criteria << outcomeWord(c.outcome) + ": " + checkValue(c) + " " + checkLimit(c) +
+                            " — " + criterionText(c, v.speedKmh);
         }
     if (!judged) {
         item->setData(Qt::UserRole + 1, QString());
         return;
     }
+    if (shown > decimals)
+        item->setText(localNumber(item->data(Qt::UserRole).toDouble(), shown));
     const post::Outcome o = failed ? post::Outcome::Fail : post::Outcome::Pass;
     item->setText(item->text() + "  " + outcomeMark(o));
     item->setBackground(outcomeColour(o));
@@ -97,6 +106,8 @@ void ComparisonTable::setRuns(const std::vector<ComparedRun>& runs) {
     m_runs = runs;
     clear();
     setRowCount(0);
+    m_verdictRow = -1;
+    m_settingsRows.clear();
     if (runs.empty()) {
         setColumnCount(0);
         return;
@@ -142,7 +153,8 @@ void ComparisonTable::setRuns(const std::vector<ComparedRun>& runs) {
                 const double v = has ? q.value(ps[p].totalStats) : 0.0;
                 if (has) {
                     setItem(row, col, number(v, q.decimals));
-                    markVerdict(item(row, col), verdicts[k], q.judged, static_cast<int>(p));
+                    markVerdict(item(row, col), verdicts[k], q.judged, static_cast<int>(p),
+                                q.decimals);
                     ++col;
                 } else {
                     setItem(row, col++, new QTableWidgetItem(tr("—")));
@@ -164,7 +176,7 @@ void ComparisonTable::setRuns(const std::vector<ComparedRun>& runs) {
     for (std::size_t k = 0; k < runs.size(); ++k) {
         const double v = runs[k].result->maxUpliftAtEvaluatedSupports * 1e3;
         setItem(row, col, number(v, 1));
-        markVerdict(item(row, col), verdicts[k], post::Quantity::Uplift, -1);
+        markVerdict(item(row, col), verdicts[k], post::Quantity::Uplift, -1, 1);
         ++col;
         if (k > 0)
             setItem(row, col++, number(v - ref, 1, true));
@@ -184,6 +196,8 @@ void ComparisonTable::setRuns(const std::vector<ComparedRun>& runs) {
                              .arg(outcomeMark(post::Outcome::Fail))
                              .arg(v.failures())
                              .arg(n));
+        if (v.pantographs.size() > 1 && v.governing >= 0)
+            cell->setText(cell->text() + "\n" + tr("pantograph %1 governs").arg(v.governing + 1));
         cell->setBackground(outcomeColour(v.passed() ? post::Outcome::Pass : post::Outcome::Fail));
         cell->setToolTip(verdictSummary(v));
         cell->setData(Qt::UserRole, v.failures());
@@ -191,10 +205,78 @@ void ComparisonTable::setRuns(const std::vector<ComparedRun>& runs) {
                       v.passed() ? QStringLiteral("pass") : QStringLiteral("fail"));
         setItem(row, valueColumn(static_cast<int>(k)), cell);
     }
+    m_verdictRow = row;
+    addSettingRows(runs);
     horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
     resizeColumnsToContents();
+    // The settings' long values wrap in their cells rather than widening every column.
+    for (int c = 1; c < columnCount(); ++c)
+        setColumnWidth(c, std::min(columnWidth(c), 230));
+    resizeRowsToContents();
     horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     horizontalHeader()->setDefaultAlignment(Qt::AlignCenter);
+}
+
+void ComparisonTable::addSettingRows(const std::vector<ComparedRun>& runs) {
+    std::vector<QList<RunSetting>> settings;
+    for (const auto& r : runs)
+        settings.push_back(runSettings(r.simulationCase, r.result.get()));
+    const int first = rowCount();
+    setRowCount(first + 1 + static_cast<int>(settings[0].size()));
+    // A heading row: what follows are the runs' settings, the differing ones marked.
+    auto* heading =
+        new QTableWidgetItem(tr("run settings (cells that differ from run 1 marked ≠)"));
+    QFont bold = heading->font();
+    bold.setBold(true);
+    heading->setFont(bold);
+    heading->setData(Qt::UserRole, QString());
+    setItem(first, 0, heading);
+    m_settingsRows.clear();
+    const QColor differs(255, 224, 130);  // amber: look here
+    for (int i = 0; i < settings[0].size(); ++i) {
+        const int row = first + 1 + i;
+        m_settingsRows << row;
+        const RunSetting& ref = settings[0][i];
+        auto* name = new QTableWidgetItem(ref.label);
+        name->setData(Qt::UserRole, ref.key);
+        name->setData(Qt::UserRole + 1, 0);
+        setItem(row, 0, name);
+        bool any = false;
+        for (std::size_t k = 1; k < runs.size(); ++k)
+            any |= settings[k][i].value != ref.value;
+        for (std::size_t k = 0; k < runs.size(); ++k) {
+            const QString value = settings[k][i].value;
+            const bool differ = value != ref.value;
+            auto* cell = new QTableWidgetItem(differ ? "≠ " + value : value);
+            cell->setToolTip(differ ? tr("%1 differs from run 1 (%2).").arg(ref.label, ref.value)
+                                    : value);
+            cell->setData(Qt::UserRole, value);
+            cell->setData(Qt::UserRole + 1, differ || (k == 0 && any) ? QStringLiteral("differs")
+                                                                      : QStringLiteral("same"));
+            if (differ || (k == 0 && any)) {
+                cell->setBackground(differs);
+                cell->setFont(bold);
+            }
+            setItem(row, valueColumn(static_cast<int>(k)), cell);
+            if (k > 0) {
+                auto* delta = new QTableWidgetItem(differ ? tr("≠ run 1") : tr("same"));
+                delta->setForeground(QColor(90, 90, 90));
+                setItem(row, valueColumn(static_cast<int>(k)) + 1, delta);
+            }
+        }
+        if (any) {
+            name->setText("≠ " + ref.label);
+            name->setFont(bold);
+            name->setBackground(differs);
+        }
+    }
+}
+
+int ComparisonTable::settingRow(const QString& key) const {
+    for (int row : m_settingsRows)
+        if (item(row, 0) && item(row, 0)->data(Qt::UserRole).toString() == key)
+            return row;
+    return -1;
 }
 
 int ComparisonTable::rowOf(const QString& name, int pantograph) const {

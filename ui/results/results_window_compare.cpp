@@ -99,20 +99,25 @@ void ResultsWindow::setComparedRuns(std::vector<ComparedRun> runs) {
 }
 
 void ResultsWindow::drawAll() {
-    for (int i = 0; i < 5; ++i) {
-        drawDiagram(*m_plots[i], kAllDiagrams[i], m_case, *m_result);
-        for (std::size_t k = 0; k < m_compared.size(); ++k)
-            overlayRun(*m_plots[i], kAllDiagrams[i], m_compared[k].simulationCase,
-                       *m_compared[k].result, m_compared[k].label, static_cast<int>(k));
-        if (m_measurement)
-            overlayMeasurement(*m_plots[i], kAllDiagrams[i], m_case, *m_result, *m_measurement);
-    }
+    for (int i = 0; i < 5; ++i)
+        drawOne(i);
     drawPrevious();
     // What the heights of the position / time diagram are measured from (ui/diagrams.hpp).
     m_plots[4]->setToolTip(datumExplanation(m_case) + "\n\n" + m_plots[0]->toolTip());
     std::vector<ComparedRun> table{{0, m_label, m_case, m_result}};
     table.insert(table.end(), m_compared.begin(), m_compared.end());
     m_comparison->setRuns(m_compared.empty() ? std::vector<ComparedRun>{} : table);
+}
+
+void ResultsWindow::drawOne(int i) {
+    const int pantograph = distributionPantograph();
+    drawDiagram(*m_plots[i], kAllDiagrams[i], m_case, *m_result, pantograph);
+    for (std::size_t k = 0; k < m_compared.size(); ++k)
+        overlayRun(*m_plots[i], kAllDiagrams[i], m_compared[k].simulationCase,
+                   *m_compared[k].result, m_compared[k].label, static_cast<int>(k), pantograph);
+    // A measured record stands beside pantograph 1 only.
+    if (m_measurement && (kAllDiagrams[i] != Diagram::Distribution || pantograph == 0))
+        overlayMeasurement(*m_plots[i], kAllDiagrams[i], m_case, *m_result, *m_measurement);
 }
 
 }  // namespace catenaria::ui

@@ -40,7 +40,8 @@ QColor comparisonColour(int index) {
 }
 
 void overlayRun(QCustomPlot& p, Diagram d, const SimulationCase& c,
-                const dynamics::SimulationResult& r, const QString& label, int index) {
+                const dynamics::SimulationResult& r, const QString& label, int index,
+                int pantograph) {
     PlotInteraction* interaction = PlotInteraction::of(&p);
     if (interaction)
         interaction->forgetHome();
@@ -73,9 +74,10 @@ void overlayRun(QCustomPlot& p, Diagram d, const SimulationCase& c,
             break;
         case Diagram::Distribution: {
             // The same density as the bars of the current run, as a step line.
-            if (r.pantographs.empty())
+            if (pantograph < 0 || pantograph >= static_cast<int>(r.pantographs.size()) ||
+                r.pantographs[pantograph].totalStats.samples == 0)
                 break;
-            const auto& ps = r.pantographs.front();
+            const auto& ps = r.pantographs[pantograph];
             const auto& s = ps.totalStats;
             const HistogramBins hb = distributionBins(s);
             const int bins = hb.bins;
@@ -96,8 +98,9 @@ void overlayRun(QCustomPlot& p, Diagram d, const SimulationCase& c,
                 density[k] /= std::max(1, count) * width;
             }
             auto* g = line(p, index, 0,
-                           QObject::tr("%1 — pantograph 1, Fm %2 N, σ %3 N")
+                           QObject::tr("%1 — pantograph %2, Fm %3 N, σ %4 N")
                                .arg(label)
+                               .arg(pantograph + 1)
                                .arg(localNumber(s.mean, 1))
                                .arg(localNumber(s.sigma, 1)));
             g->setLineStyle(QCPGraph::lsStepCenter);

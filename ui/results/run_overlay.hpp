@@ -15,9 +15,11 @@ class QCustomPlot;
 namespace catenaria::ui {
 
 // Draws run `r` of case `c` over `plot` (already drawn with drawDiagram), in the style of
-// comparison number `index` (0, 1, …), and widens the home view to include it.
+// comparison number `index` (0, 1, …), and widens the home view to include it. On the
+// distribution of forces, the run's `pantograph` (0-based; the one the diagram shows).
 void overlayRun(QCustomPlot& plot, Diagram d, const SimulationCase& c,
-                const dynamics::SimulationResult& r, const QString& label, int index);
+                const dynamics::SimulationResult& r, const QString& label, int index,
+                int pantograph = 0);
 
 // Widens the view of `plot` to hold its plottables from number `firstNew` on (those keyed on the
 // main x axis), makes that the home view and replots: what an overlay does after drawing.

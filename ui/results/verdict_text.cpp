@@ -18,13 +18,36 @@ QString unitOf(post::Quantity q) {
     }
 }
 
-// Limits are quoted to one decimal (forces, uplift) or as given (percentages).
-QString bound(post::Quantity q, double v) {
-    const int digits = v == std::round(v) ? 0 : 1;
-    return localNumber(v, digits) + " " + unitOf(q);
+// A limit to the check's shown decimals (post::shownDecimals), without trailing zeros: a
+// stated limit reads as stated ("55 mm", "0.2 %"), a computed one to the digits the value is
+// shown with ("≤ 34.83 N" beside "34.81").
+QString bound(const post::Check& c, double v) {
+    return localNumber(post::roundedTo(v, post::shownDecimals(c))) + " " + unitOf(c.quantity);
 }
 
 }  // namespace
+
+QString symbolOf(post::Quantity q) {
+    switch (q) {
+        case post::Quantity::MeanForce:
+            return QStringLiteral("Fm");
+        case post::Quantity::StandardDeviation:
+            return QStringLiteral("σ");
+        case post::Quantity::StatisticalMaximum:
+            return QStringLiteral("Fm + 3σ");
+        case post::Quantity::StatisticalMinimum:
+            return QStringLiteral("Fm − 3σ");
+        case post::Quantity::MaximumForce:
+            return QCoreApplication::translate("Verdict", "maximum");
+        case post::Quantity::MinimumForce:
+            return QCoreApplication::translate("Verdict", "minimum");
+        case post::Quantity::Uplift:
+            return QCoreApplication::translate("Verdict", "uplift");
+        case post::Quantity::ContactLoss:
+            return QCoreApplication::translate("Verdict", "loss of contact");
+    }
+    return {};
+}
 
 QString quantityName(post::Quantity q) {
     switch (q) {
@@ -50,14 +73,24 @@ QString quantityName(post::Quantity q) {
 }
 
 QString quantityValue(post::Quantity q, double value) {
-    switch (q) {
-        case post::Quantity::Uplift:
-            return localNumber(value, 1);
-        case post::Quantity::ContactLoss:
-            return localNumber(value, 3);
-        default:
-            return localNumber(value, 2);
-    }
+    return localNumber(value, post::usualDecimals(q));
+}
+
+QString checkValue(const post::Check& c) {
+    return localNumber(c.value, post::shownDecimals(c));
+}
+
+QString checkLimit(const post::Check& c) {
+    const bool lower = std::isfinite(c.lower), upper = std::isfinite(c.upper);
+    if (lower && upper)
+        return c.lower == c.upper ? "= " + bound(c, c.upper)
+                                  : localNumber(post::roundedTo(c.lower, post::shownDecimals(c))) +
+                                        " – " + bound(c, c.upper);
+    if (upper)
+        return "≤ " + bound(c, c.upper);
+    if (lower)
+        return (c.lowerStrict ? "> " : "≥ ") + bound(c, c.lower);
+    return {};
 }
 
 QString pantographLabel(int pantograph) {
@@ -73,11 +106,11 @@ QString criterionText(const post::Check& c, double v) {
                 return QCoreApplication::translate("Verdict",
                                                    "EN 50318:2002 accepted value at %1 km/h: %2")
                     .arg(localNumber(v, 0))
-                    .arg(bound(c.quantity, c.upper));
+                    .arg(bound(c, c.upper));
             return QCoreApplication::translate("Verdict",
                                                "EN 50318:2002 accepted range at %1 km/h: %2 to %3")
                 .arg(localNumber(v, 0))
-                .arg(bound(c.quantity, c.lower), bound(c.quantity, c.upper));
+                .arg(bound(c, c.lower), bound(c, c.upper));
         case post::Basis::En50367MeanForceMax:
             return (high ? QCoreApplication::translate(
                                "Verdict",
@@ -85,10 +118,10 @@ QString criterionText(const post::Check& c, double v) {
                          : QCoreApplication::translate(
                                "Verdict",
                                "EN 50367 / TSI, AC line up to 200 km/h: Fm ≤ 0.00047·v² + 90 = %1"))
-                .arg(bound(c.quantity, c.upper));
+                .arg(bound(c, c.upper));
         case post::Basis::TsiSigma:
             return QCoreApplication::translate("Verdict", "TSI Energy 4.2.12: σ ≤ 0.3·Fm = %1")
-                .arg(bound(c.quantity, c.upper));
+                .arg(bound(c, c.upper));
         case post::Basis::En50367StatMin:
             return QCoreApplication::translate("Verdict", "EN 50367: Fm − 3σ > 0 N (contact kept)");
         case post::Basis::TsiArcing:
@@ -96,12 +129,12 @@ QString criterionText(const post::Check& c, double v) {
                        "Verdict",
                        "TSI Energy 4.2.12 arcing limit NQ (AC), applied to the loss of "
                        "contact: ≤ %1")
-                .arg(bound(c.quantity, c.upper));
+                .arg(bound(c, c.upper));
         case post::Basis::TsiUpliftSpace:
             return QCoreApplication::translate(
                        "Verdict",
                        "TSI Energy 4.2.12: 2·S0 within the space for the steady arm, S0 ≤ %1")
-                .arg(bound(c.quantity, c.upper));
+                .arg(bound(c, c.upper));
     }
     return {};
 }
@@ -147,6 +180,31 @@ QString notEvaluatedText(const post::Verdict& v) {
 
 }  // namespace
 
+QString governingText(const post::Verdict& v) {
+    const post::PantographVerdict* g = v.governingPantograph();
+    if (!g || v.pantographs.size() < 2)
+        return {};
+    QString why;
+    if (g->decisive >= 0) {
+        const post::Check& c = v.checks[g->decisive];
+        why = QCoreApplication::translate("Verdict", "%1 %2 %3 against %4 (%5 % of its limit)")
+                  .arg(symbolOf(c.quantity), checkValue(c), unitOf(c.quantity), checkLimit(c))
+                  .arg(localNumber(100.0 * g->utilisation, 0));
+    }
+    const QString checks =
+        g->failures == 0
+            ? QCoreApplication::translate("Verdict", "all its %1 checks pass").arg(g->checks)
+            : QCoreApplication::translate("Verdict", "%1 of its %2 checks FAIL")
+                  .arg(g->failures)
+                  .arg(g->checks);
+    return why.isEmpty() ? QCoreApplication::translate("Verdict", "Pantograph %1 governs: %2.")
+                               .arg(g->pantograph + 1)
+                               .arg(checks)
+                         : QCoreApplication::translate("Verdict", "Pantograph %1 governs: %2; %3.")
+                               .arg(g->pantograph + 1)
+                               .arg(checks, why);
+}
+
 QString verdictSummary(const post::Verdict& v) {
     const int n = static_cast<int>(v.checks.size());
     const QString basis =
@@ -155,16 +213,18 @@ QString verdictSummary(const post::Verdict& v) {
                                           "EN 50318:2002 reference case: its accepted ranges and "
                                           "the EN 50367 / TSI criteria")
             : QCoreApplication::translate("Verdict", "EN 50367 / TSI criteria (AC line)");
+    const QString governs = governingText(v);
+    const QString tail = (governs.isEmpty() ? QString() : " " + governs) + notEvaluatedText(v);
     if (v.passed())
         return QCoreApplication::translate("Verdict", "Verdict: all %1 checks pass (%2).")
                    .arg(n)
                    .arg(basis) +
-               notEvaluatedText(v);
+               tail;
     return QCoreApplication::translate("Verdict", "Verdict: %1 of %2 checks FAIL (%3).")
                .arg(v.failures())
                .arg(n)
                .arg(basis) +
-           notEvaluatedText(v);
+           tail;
 }
 
 }  // namespace catenaria::ui

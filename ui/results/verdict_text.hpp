@@ -13,8 +13,18 @@ namespace catenaria::ui {
 
 // "mean contact force Fm [N]"
 QString quantityName(post::Quantity q);
-// The value in its unit's usual digits ("116.10", "55.0", "0.000").
+// The value in its unit's usual digits ("116.10", "55.0", "0.000"); a judged value is shown
+// with checkValue() instead.
 QString quantityValue(post::Quantity q, double value);
+// A check's value to its shown decimals (post::shownDecimals: enough to see the verdict).
+QString checkValue(const post::Check& c);
+// Its limit as shown beside it: "≤ 34.83 N", "48 – 55 mm", "> 0 N".
+QString checkLimit(const post::Check& c);
+// "Fm", "σ", "uplift" …: the quantity's symbol or short name.
+QString symbolOf(post::Quantity q);
+// With two pantographs or more: "Pantograph 2 governs: 2 of its 4 checks FAIL; σ 42.51 N
+// against ≤ 35.63 N (119 % of its limit)." Empty with one pantograph.
+QString governingText(const post::Verdict& v);
 // "1", "2", … or "all" for line-wide quantities (pantograph < 0).
 QString pantographLabel(int pantograph);
 // "EN 50367 / TSI (AC, v > 200 km/h): Fm ≤ 0.00097·v² + 70 = 130.6 N"
