@@ -159,16 +159,17 @@ void drawAnimationFrame(QPainter& p, QSize size, const SimulationCase& c,
         const double head = datum + o.exaggeration * (m.front() - datum);
         const QPointF top(X(x), Y(head)), knee(X(x) - 22, Y(0.5 * (head + roof))),
             base(X(x) + 8, Y(roof));
-        p.setPen(QPen(QColor(40, 40, 40), 4));
+        // The head bar in the pantograph's colour (that of its force trace below).
+        p.setPen(QPen(seriesColour(static_cast<int>(i)), 5));
         p.drawLine(top + QPointF(-22, 0), top + QPointF(22, 0));
         p.setPen(QPen(QColor(40, 40, 40), 2));
         p.drawLine(top, knee);
         p.drawLine(knee, base);
         p.drawEllipse(knee, 3, 3);
         p.fillRect(QRectF(X(x) - 30, Y(roof), 60, 6), QColor(90, 90, 90));
-        // Its number in its colour (that of its force trace below), beside the knee.
+        // Its number in its colour, beside the knee.
         p.setPen(seriesColour(static_cast<int>(i)));
-        p.setFont(QFont("DejaVu Sans", 10, QFont::Bold));
+        p.setFont(QFont("DejaVu Sans", 12, QFont::Bold));
         p.drawText(QPointF(X(x) + 12, Y(0.5 * (head + roof))), QString::number(i + 1));
     }
     // Text.

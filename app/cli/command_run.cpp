@@ -211,6 +211,12 @@ int commandRun(int argc, char** argv) {
                 verdict.failures(), verdict.checks.size());
     for (const post::PantographVerdict& p : verdict.pantographs)
         std::printf("; pantograph %d: %d of %d fail", p.pantograph + 1, p.failures, p.checks);
+    int lineWide = 0, lineWideFailures = 0;
+    for (const post::Check& k : verdict.checks)
+        if (k.pantograph < 0)
+            ++lineWide, lineWideFailures += k.passed() ? 0 : 1;
+    if (lineWide > 0)
+        std::printf("; line-wide (uplift): %d of %d fail", lineWideFailures, lineWide);
     if (verdict.governing >= 0)
         std::printf("; governing pantograph %d", verdict.governing + 1);
     std::printf("\n");

@@ -61,13 +61,18 @@ SimulationCase signoffCase() {
         db::readCaseFile(QString(CATENARIA_SOURCE_DIR) + "/tests/cases/signoff-12span-2panto.json");
     INFO(read.errors.join("\n").toStdString());
     REQUIRE(read.ok());
-    return read.simulationCase;
+    SimulationCase c = read.simulationCase;
+    // Its catenary has the name of the seeded EN 50318 one with other spans: its own name, as
+    // the catalogue asks of a new line.
+    c.catenaries[0].name = "sign-off line, 12 spans";
+    return c;
 }
 
 void storeAndOpen(ui::MainWindow& w, const SimulationCase& c) {
     QString error;
+    const bool saved = w.catalogue()->saveCase(c, &error);
     INFO(error.toStdString());
-    REQUIRE(w.catalogue()->saveCase(c, &error));
+    REQUIRE(saved);
     REQUIRE(w.openCase(QString::fromStdString(c.name)));
 }
 
@@ -317,7 +322,8 @@ TEST_CASE("signoff: Compare runs lists every run setting and marks the cells tha
     res->runList()->setTicked(ids[2], true);
     REQUIRE(res->comparedRuns().size() == 2u);
     ui::ComparisonTable* t = res->comparisonTable();
-    // Runs in the table: 1 = C (shown), then the ticked ones in the list's order: 2 = B, 3 = A.
+    // Runs in the table (0-based): 0 = C (shown), then the ticked ones in the list's order:
+    // 1 = B, 2 = A.
     const auto cell = [&](const char* key, int run) {
         const int row = t->settingRow(key);
         REQUIRE(row >= 0);
@@ -328,16 +334,18 @@ TEST_CASE("signoff: Compare runs lists every run setting and marks the cells tha
     for (const char* key : {"integrator", "element", "time_step", "contact", "moving_window",
                             "filter", "window", "uplift_supports", "run"})
         CHECK(t->settingRow(key) >= 0);
-    // The moving window: on in run B only — B differs from C, A does not.
+    // The moving window: on in run B only — B differs from C (and C's cell is marked with it),
+    // A does not.
+    CHECK(cell("moving_window", 0)->data(Qt::UserRole + 1).toString() == "differs");
+    CHECK(cell("moving_window", 0)->text().startsWith("off"));
+    CHECK(cell("moving_window", 1)->text().startsWith("≠ on"));
     CHECK(cell("moving_window", 1)->data(Qt::UserRole + 1).toString() == "differs");
-    CHECK(cell("moving_window", 1)->text().startsWith("off"));
-    CHECK(cell("moving_window", 2)->text().startsWith("≠ on"));
-    CHECK(cell("moving_window", 2)->data(Qt::UserRole + 1).toString() == "differs");
-    CHECK(cell("moving_window", 3)->data(Qt::UserRole + 1).toString() == "same");
+    CHECK(cell("moving_window", 2)->data(Qt::UserRole + 1).toString() == "same");
+    CHECK(cell("moving_window", 2)->text().startsWith("off"));
     // The filter: 15 Hz in C, 20 Hz in A and B — both marked.
-    CHECK(cell("filter", 1)->text() == "0–15 Hz");
+    CHECK(cell("filter", 0)->text() == "0–15 Hz");
+    CHECK(cell("filter", 1)->text() == "≠ 0–20 Hz");
     CHECK(cell("filter", 2)->text() == "≠ 0–20 Hz");
-    CHECK(cell("filter", 3)->text() == "≠ 0–20 Hz");
     // The mesh, the step and the window are the same in all three: nothing marked.
     for (const char* key : {"element", "time_step", "window", "integrator", "contact"})
         for (int k = 0; k < 3; ++k) {
@@ -473,7 +481,7 @@ TEST_CASE("signoff: the MP4 draws every pantograph (a frame decoded back from th
     const QRect view(0, 30, frame.width(), static_cast<int>(0.62 * frame.height()) - 30);
     const int label2 = pixelsNear(frame, view, red);
     INFO("pantograph 2 in the view: " << label2 << " red pixels");
-    CHECK(label2 > 10);
+    CHECK(label2 > 60);
 }
 
 TEST_CASE("signoff: the position / time diagram traces the uplift supports chosen, legend whole",
