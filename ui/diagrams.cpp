@@ -189,10 +189,8 @@ void distribution(QCustomPlot& p, const SimulationCase& c, const dynamics::Simul
     const int count = static_cast<int>(r.pantographs.size());
     const int i = std::clamp(pantograph, 0, std::max(0, count - 1));
     style(p,
-          count > 1 ? QObject::tr("Distribution of forces in the evaluation window — pantograph "
-                                  "%1 of %2")
-                          .arg(i + 1)
-                          .arg(count)
+          count > 1 ? QObject::tr("Distribution of forces in the evaluation window") + "\n" +
+                          QObject::tr("pantograph %1 of %2").arg(i + 1).arg(count)
                     : QObject::tr("Distribution of forces in the evaluation window"),
           QObject::tr("contact force, filtered [N]"), QObject::tr("probability density [1/N]"));
     if (r.pantographs.empty())
@@ -246,7 +244,7 @@ void distribution(QCustomPlot& p, const SimulationCase& c, const dynamics::Simul
                            : 0.0);
     }
     normal->setData(xs, ys);
-    normal->setPen(QPen(QColor(214, 39, 40), 1.6));
+    normal->setPen(QPen(QColor(40, 40, 40), 1.6));  // dark: apart from every pantograph's colour
     normal->setName(QObject::tr("normal fit: Fm %1 N, σ %2 N")
                         .arg(localNumber(s.mean, 1))
                         .arg(localNumber(s.sigma, 1)));
@@ -332,7 +330,7 @@ void positionTime(QCustomPlot& p, const SimulationCase& c, const dynamics::Simul
     // contact-wire height at the first support of the first catenary, where its springs are
     // unstressed; the support traces are uplifts above their own static height.
     auto* datum =
-        new QCPTextElement(&p, brokenIntoLines(datumExplanation(c), 110), QFont("DejaVu Sans", 8));
+        new QCPTextElement(&p, brokenIntoLines(datumExplanation(c), 80), QFont("DejaVu Sans", 8));
     datum->setTextColor(QColor(70, 70, 70));
     p.plotLayout()->insertRow(1);
     p.plotLayout()->addElement(1, 0, datum);

@@ -531,6 +531,26 @@
         <source>%1 %2 of %3 FAIL</source>
         <translation>%1 %2 de %3 NO CUMPLEN</translation>
     </message>
+    <message>
+        <source>pantograph %1 governs</source>
+        <translation>gobierna el pantógrafo %1</translation>
+    </message>
+    <message>
+        <source>run settings (cells that differ from run 1 marked ≠)</source>
+        <translation>ajustes del cálculo (marcadas ≠ las celdas que difieren del cálculo 1)</translation>
+    </message>
+    <message>
+        <source>%1 differs from run 1 (%2).</source>
+        <translation>%1 difiere del cálculo 1 (%2).</translation>
+    </message>
+    <message>
+        <source>≠ run 1</source>
+        <translation>≠ cálculo 1</translation>
+    </message>
+    <message>
+        <source>same</source>
+        <translation>igual</translation>
+    </message>
 </context>
 <context>
     <name>CoreLocation</name>
@@ -2446,8 +2466,16 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>%1   t = %2 s   x = %3 m   exageración vertical × %4</translation>
     </message>
     <message>
+        <source>contact force of each pantograph, filtered [N], along the line:</source>
+        <translation>fuerza de contacto de cada pantógrafo, filtrada [N], a lo largo de la línea:</translation>
+    </message>
+    <message>
         <source>contact force of pantograph 1, filtered [N] along the line</source>
         <translation>fuerza de contacto del pantógrafo 1, filtrada [N] a lo largo de la línea</translation>
+    </message>
+    <message>
+        <source>pantograph %1</source>
+        <translation>pantógrafo %1</translation>
     </message>
     <message>
         <source>Catalogue — %1</source>
@@ -2542,6 +2570,10 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>Distribución de fuerzas en la ventana de evaluación</translation>
     </message>
     <message>
+        <source>pantograph %1 of %2</source>
+        <translation>pantógrafo %1 de %2</translation>
+    </message>
+    <message>
         <source>contact force, filtered [N]</source>
         <translation>fuerza de contacto filtrada [N]</translation>
     </message>
@@ -2550,8 +2582,12 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>densidad de probabilidad [1/N]</translation>
     </message>
     <message>
-        <source>pantograph 1, %1 samples</source>
-        <translation>pantógrafo 1, %1 muestras</translation>
+        <source>Pantograph %1 never crossed the evaluation window: no distribution.</source>
+        <translation>El pantógrafo %1 nunca cruzó la ventana de evaluación: sin distribución.</translation>
+    </message>
+    <message>
+        <source>pantograph %1, %2 samples</source>
+        <translation>pantógrafo %1, %2 muestras</translation>
     </message>
     <message>
         <source>normal fit: Fm %1 N, σ %2 N</source>
@@ -2568,10 +2604,6 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
     <message>
         <source>contact point above its static height [mm]</source>
         <translation>punto de contacto sobre su altura estática [mm]</translation>
-    </message>
-    <message>
-        <source>pantograph %1</source>
-        <translation>pantógrafo %1</translation>
     </message>
     <message>
         <source>Position / time</source>
@@ -2598,8 +2630,8 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>pantógrafo %1, masa %2</translation>
     </message>
     <message>
-        <source>contact-wire uplift at support x = %1 m</source>
-        <translation>elevación del hilo de contacto en el apoyo x = %1 m</translation>
+        <source>uplift at the support x = %1 m</source>
+        <translation>elevación en el apoyo x = %1 m</translation>
     </message>
     <message>
         <source>position along the line [m]</source>
@@ -3222,6 +3254,22 @@ sus resultados aparecerán aquí.</translation>
         <translation>%1.%2 %3</translation>
     </message>
     <message>
+        <source>all its %1 checks pass</source>
+        <translation>sus %1 comprobaciones cumplen</translation>
+    </message>
+    <message>
+        <source>%1 of its %2 checks FAIL</source>
+        <translation>%1 de sus %2 comprobaciones NO CUMPLEN</translation>
+    </message>
+    <message>
+        <source>; it governs the verdict</source>
+        <translation>; gobierna el dictamen</translation>
+    </message>
+    <message>
+        <source>Figure %1.%2.%3 — Pantograph %4: %5 Fm %6 N, σ %7 N (%8).</source>
+        <translation>Figura %1.%2.%3 — Pantógrafo %4: %5 Fm %6 N, σ %7 N (%8).</translation>
+    </message>
+    <message>
         <source>Project</source>
         <translation>Proyecto</translation>
     </message>
@@ -3284,6 +3332,10 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>Contact force filtered from 0 to %1 Hz and evaluated between x = %2 m and x = %3 m along the line.</source>
         <translation>Fuerza de contacto filtrada de 0 a %1 Hz y evaluada entre x = %2 m y x = %3 m a lo largo de la línea.</translation>
+    </message>
+    <message>
+        <source>Run settings: %1.</source>
+        <translation>Ajustes del cálculo: %1.</translation>
     </message>
     <message>
         <source>computed value</source>
@@ -3490,8 +3542,8 @@ sus resultados aparecerán aquí.</translation>
         <translation>%1 — punto de contacto, pantógrafo %2</translation>
     </message>
     <message>
-        <source>%1 — pantograph 1, Fm %2 N, σ %3 N</source>
-        <translation>%1 — pantógrafo 1, Fm %2 N, σ %3 N</translation>
+        <source>%1 — pantograph %2, Fm %3 N, σ %4 N</source>
+        <translation>%1 — pantógrafo %2, Fm %3 N, σ %4 N</translation>
     </message>
     <message>
         <source>%1 — pantograph %2</source>
@@ -3500,6 +3552,74 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>%1 — pantograph %2 head</source>
         <translation>%1 — pantógrafo %2, cabeza</translation>
+    </message>
+    <message>
+        <source>explicit central differences, lumped mass</source>
+        <translation>diferencias centrales explícitas, masa concentrada</translation>
+    </message>
+    <message>
+        <source>lumped mass</source>
+        <translation>masa concentrada</translation>
+    </message>
+    <message>
+        <source>consistent mass</source>
+        <translation>masa consistente</translation>
+    </message>
+    <message>
+        <source>implicit Newmark (average acceleration), %1</source>
+        <translation>Newmark implícito (aceleración media), %1</translation>
+    </message>
+    <message>
+        <source>implicit HHT-α, α = %1, %2</source>
+        <translation>HHT-α implícito, α = %1, %2</translation>
+    </message>
+    <message>
+        <source>automatic: %1 ms</source>
+        <translation>automático: %1 ms</translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation>automático</translation>
+    </message>
+    <message>
+        <source>off (the whole line integrated)</source>
+        <translation>desactivada (se integra toda la línea)</translation>
+    </message>
+    <message>
+        <source>on: lengths by the wave rule, reflection left ε = %1 %</source>
+        <translation>activada: longitudes según la regla de la onda, reflexión residual ε = %1 %</translation>
+    </message>
+    <message>
+        <source>by the wave rule</source>
+        <translation>según la regla de la onda</translation>
+    </message>
+    <message>
+        <source>on: %1 ahead, %2 behind, reflection left ε = %3 %</source>
+        <translation>activada: %1 por delante, %2 por detrás, reflexión residual ε = %3 %</translation>
+    </message>
+    <message>
+        <source>penalty, %1 N/m</source>
+        <translation>penalización, %1 N/m</translation>
+    </message>
+    <message>
+        <source>low-pass filter</source>
+        <translation>filtro paso bajo</translation>
+    </message>
+    <message>
+        <source>0–%1 Hz</source>
+        <translation>0–%1 Hz</translation>
+    </message>
+    <message>
+        <source>%1–%2 m</source>
+        <translation>%1–%2 m</translation>
+    </message>
+    <message>
+        <source>uplift evaluated at</source>
+        <translation>elevación evaluada en</translation>
+    </message>
+    <message>
+        <source>no support</source>
+        <translation>ningún apoyo</translation>
     </message>
     <message>
         <source>Speed (km/h)</source>
@@ -4183,6 +4303,14 @@ sus resultados aparecerán aquí.</translation>
         <translation>Resultados</translation>
     </message>
     <message>
+        <source>The pantograph whose contact force distribution is shown; after a run, the one that governs the verdict.</source>
+        <translation>El pantógrafo cuya distribución de la fuerza de contacto se muestra; tras un cálculo, el que gobierna el dictamen.</translation>
+    </message>
+    <message>
+        <source>Distribution of the contact force of</source>
+        <translation>Distribución de la fuerza de contacto del</translation>
+    </message>
+    <message>
         <source>quantity</source>
         <translation>magnitud</translation>
     </message>
@@ -4291,6 +4419,14 @@ sus resultados aparecerán aquí.</translation>
         <translation>resultado anterior de este caso</translation>
     </message>
     <message>
+        <source>pantograph %1 (governs the verdict)</source>
+        <translation>pantógrafo %1 (gobierna el dictamen)</translation>
+    </message>
+    <message>
+        <source>pantograph %1</source>
+        <translation>pantógrafo %1</translation>
+    </message>
+    <message>
         <source>Case</source>
         <translation>Caso</translation>
     </message>
@@ -4331,16 +4467,8 @@ sus resultados aparecerán aquí.</translation>
         <translation>%1. %2 — %3 m detrás del primero, fuerza estática %4 N</translation>
     </message>
     <message>
-        <source>Run</source>
-        <translation>Recorrido</translation>
-    </message>
-    <message>
-        <source>from %1 m to %2 m, evaluation window %3–%4 m, filter 0–%5 Hz</source>
-        <translation>de %1 m a %2 m, ventana de evaluación %3–%4 m, filtro 0–%5 Hz</translation>
-    </message>
-    <message>
-        <source>time step %1 ms, elements ≤ %2 m</source>
-        <translation>paso de tiempo %1 ms, elementos ≤ %2 m</translation>
+        <source>Run settings</source>
+        <translation>Ajustes del cálculo</translation>
     </message>
     <message>
         <source>Export diagram</source>
@@ -4378,12 +4506,20 @@ sus resultados aparecerán aquí.</translation>
         <translation>línea</translation>
     </message>
     <message>
+        <source>settings that differ between this case&apos;s runs</source>
+        <translation>ajustes que difieren entre los cálculos de este caso</translation>
+    </message>
+    <message>
         <source>Every stored result of every case in the catalogue, newest first. Tick the runs to draw over the one shown, on every diagram and in the comparison table; untick to remove them.</source>
         <translation>Todos los resultados guardados de todos los casos del catálogo, el más reciente primero. Marque los cálculos que quiera dibujar sobre el mostrado, en cada diagrama y en la tabla comparativa; desmárquelos para quitarlos.</translation>
     </message>
     <message>
         <source>Run %1, computed in %2 s</source>
         <translation>Cálculo %1, calculado en %2 s</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
     </message>
 </context>
 <context>
@@ -5450,6 +5586,22 @@ de la Y</translation>
 <context>
     <name>Verdict</name>
     <message>
+        <source>maximum</source>
+        <translation>máximo</translation>
+    </message>
+    <message>
+        <source>minimum</source>
+        <translation>mínimo</translation>
+    </message>
+    <message>
+        <source>uplift</source>
+        <translation>elevación</translation>
+    </message>
+    <message>
+        <source>loss of contact</source>
+        <translation>pérdida de contacto</translation>
+    </message>
+    <message>
         <source>mean contact force Fm [N]</source>
         <translation>fuerza de contacto media Fm [N]</translation>
     </message>
@@ -5536,6 +5688,26 @@ de la Y</translation>
     <message>
         <source>Not judged, as it never crossed the evaluation window: pantograph %1.</source>
         <translation>Sin evaluar, pues nunca cruzó la ventana de evaluación: pantógrafo %1.</translation>
+    </message>
+    <message>
+        <source>%1 %2 %3 against %4 (%5 % of its limit)</source>
+        <translation>%1 %2 %3 frente a %4 (%5 % de su límite)</translation>
+    </message>
+    <message>
+        <source>all its %1 checks pass</source>
+        <translation>sus %1 comprobaciones cumplen</translation>
+    </message>
+    <message>
+        <source>%1 of its %2 checks FAIL</source>
+        <translation>%1 de sus %2 comprobaciones NO CUMPLEN</translation>
+    </message>
+    <message>
+        <source>Pantograph %1 governs: %2.</source>
+        <translation>Gobierna el pantógrafo %1: %2.</translation>
+    </message>
+    <message>
+        <source>Pantograph %1 governs: %2; %3.</source>
+        <translation>Gobierna el pantógrafo %1: %2; %3.</translation>
     </message>
     <message>
         <source>EN 50318:2002 reference case: its accepted ranges and the EN 50367 / TSI criteria</source>

@@ -427,7 +427,6 @@ TEST_CASE("signoff: the distribution of forces of every pantograph, and the gove
     QApplication::processEvents();
     shows(1);
     res->resize(1500, 900);
-    QApplication::processEvents();
     test::saveScreenshot(*res, "signoff_distribution_pantograph2");
 
     // The calculation note: page 1 names the governing pantograph; §4.3 has one figure each.
@@ -459,7 +458,10 @@ TEST_CASE("signoff: the MP4 draws every pantograph (a frame decoded back from th
     const auto r = w.results()->result();
     REQUIRE(r->snapshots.size() > 10u);
     const QString mp4 = dir.filePath("animation.mp4");
-    answerFileDialog([&] { menuAction(w, "Export video…")->trigger(); }, mp4);
+    QAction* exportVideo = menuAction(w, "Export video…");
+    REQUIRE(exportVideo->isEnabled());
+    answerFileDialog([&] { exportVideo->trigger(); }, mp4);
+    INFO(w.lastMessage().toStdString());
     REQUIRE(QFileInfo(mp4).size() > 1000);
     // The last frame: pantograph 1 at 420 m, pantograph 2 at 220 m, both on the line.
     int frames = 0;
@@ -540,6 +542,5 @@ TEST_CASE("signoff: the position / time diagram traces the uplift supports chose
     plot->replot();
     CHECK(plot->legend->minimumOuterSizeHint().width() <= plot->width());
     res->resize(1500, 950);
-    QApplication::processEvents();
     test::saveScreenshot(*res, "signoff_position_time");
 }

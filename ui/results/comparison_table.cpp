@@ -219,8 +219,10 @@ void ComparisonTable::setRuns(const std::vector<ComparedRun>& runs) {
 
 void ComparisonTable::addSettingRows(const std::vector<ComparedRun>& runs) {
     std::vector<QList<RunSetting>> settings;
+    // From the cases alone: a stored result does not keep what the solver chose itself (the
+    // moving window's lengths), so that a run and its stored copy read the same.
     for (const auto& r : runs)
-        settings.push_back(runSettings(r.simulationCase, r.result.get()));
+        settings.push_back(runSettings(r.simulationCase, nullptr));
     const int first = rowCount();
     setRowCount(first + 1 + static_cast<int>(settings[0].size()));
     // A heading row: what follows are the runs' settings, the differing ones marked.

@@ -31,13 +31,15 @@ QString movingWindow(const SimulationCase& c, const dynamics::SimulationResult* 
         return QObject::tr("off (the whole line integrated)");
     const double ahead = r && r->windowAhead > 0.0 ? r->windowAhead : m.ahead;
     const double behind = r && r->windowBehind > 0.0 ? r->windowBehind : m.behind;
+    const QString eps = localNumber(m.attenuation * 100.0, 3, 'g');
+    if (ahead <= 0.0 && behind <= 0.0)
+        return QObject::tr("on: lengths by the wave rule, reflection left ε = %1 %").arg(eps);
     const auto length = [](double v) {
         return v > 0.0 ? QObject::tr("%1 m").arg(localNumber(v, 0))
                        : QObject::tr("by the wave rule");
     };
     return QObject::tr("on: %1 ahead, %2 behind, reflection left ε = %3 %")
-        .arg(length(ahead), length(behind))
-        .arg(localNumber(m.attenuation * 100.0, 3, 'g'));
+        .arg(length(ahead), length(behind), eps);
 }
 
 }  // namespace
