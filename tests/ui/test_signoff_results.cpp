@@ -19,6 +19,7 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QProcess>
 #include <QRegularExpression>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -107,6 +108,23 @@ std::vector<double> numbersIn(const QString& text) {
         out.push_back(n.toDouble());
     }
     return out;
+}
+
+// The text of a PDF (one page, or all when page is 0) by pdftotext, simplified; empty when
+// pdftotext is not there.
+QString pdfText(const QString& pdf, int page = 0) {
+    QStringList args;
+    if (page > 0)
+        args << "-f" << QString::number(page) << "-l" << QString::number(page);
+    args << "-enc"
+         << "UTF-8" << pdf << "-";
+    QProcess p;
+    p.start("pdftotext", args);
+    if (!p.waitForFinished(60000) || p.exitCode() != 0)
+        return {};
+    return QString::fromUtf8(p.readAllStandardOutput())
+        .normalized(QString::NormalizationForm_KC)
+        .simplified();
 }
 
 QAction* menuAction(ui::MainWindow& w, const QString& text) {
@@ -436,6 +454,18 @@ TEST_CASE("signoff: the distribution of forces of every pantograph, and the gove
     QFile f(pdf);
     REQUIRE(f.open(QIODevice::ReadOnly));
     CHECK(f.size() > 10000);
+    const QString text = pdfText(pdf);
+    if (text.isEmpty()) {
+        WARN("pdftotext is not installed: the note's text is not checked");
+        return;
+    }
+    const QString first = pdfText(pdf, 1);
+    CHECK(first.contains(QString("Pantograph %1 governs").arg(governs + 1)));
+    CHECK(first.contains("Run settings: time integration implicit Newmark"));
+    CHECK(first.contains("moving window off"));
+    CHECK(text.contains("Figure 4.3.1 — Pantograph 1:"));
+    CHECK(text.contains("Figure 4.3.2 — Pantograph 2:"));
+    CHECK(text.contains("it governs the verdict"));
 }
 
 TEST_CASE("signoff: the MP4 draws every pantograph (a frame decoded back from the file)",

@@ -72,7 +72,8 @@ TEST_CASE("the EN 50318 reference case shows its ranges and the EN 50367 criteri
     CHECK(w.statistics()->rowCount() == 12);
     const int fm = w.statisticsRow(post::Quantity::MeanForce, 0, post::Basis::En50367MeanForceMax);
     REQUIRE(fm >= 0);
-    CHECK(w.statistics()->item(fm, 3)->text().contains("0.00097·v² + 70 = 130.6 N"));
+    // A computed limit to the digits of its value (docs/criteria.md, the display rule).
+    CHECK(w.statistics()->item(fm, 3)->text().contains("0.00097·v² + 70 = 130.63 N"));
     CHECK(w.statistics()->item(fm, 2)->text().toDouble() ==
           Approx(r->pantographs[0].totalStats.mean).margin(0.006));
     // The same verdict as core computes for the run.
