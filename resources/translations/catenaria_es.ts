@@ -3334,10 +3334,6 @@ sus resultados aparecerán aquí.</translation>
         <translation>Fuerza de contacto filtrada de 0 a %1 Hz y evaluada entre x = %2 m y x = %3 m a lo largo de la línea.</translation>
     </message>
     <message>
-        <source>Run settings: %1.</source>
-        <translation>Ajustes del cálculo: %1.</translation>
-    </message>
-    <message>
         <source>computed value</source>
         <translation>valor calculado</translation>
     </message>

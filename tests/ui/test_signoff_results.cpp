@@ -461,8 +461,7 @@ TEST_CASE("signoff: the distribution of forces of every pantograph, and the gove
     }
     const QString first = pdfText(pdf, 1);
     CHECK(first.contains(QString("Pantograph %1 governs").arg(governs + 1)));
-    CHECK(first.contains("Run settings: time integration implicit Newmark"));
-    CHECK(first.contains("moving window off"));
+    CHECK(text.contains("moving window off: the whole line integrated"));  // Appendix A
     CHECK(text.contains("Figure 4.3.1 — Pantograph 1:"));
     CHECK(text.contains("Figure 4.3.2 — Pantograph 2:"));
     CHECK(text.contains("it governs the verdict"));

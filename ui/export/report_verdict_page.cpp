@@ -5,7 +5,6 @@
 #include <QObject>
 #include <QPainter>
 
-#include "ui/results/run_settings.hpp"
 #include "ui/results/verdict_text.hpp"
 
 namespace catenaria::ui {
@@ -70,9 +69,6 @@ void addVerdictPage(ReportLayout& layout, const ReportContext& ctx,
                          .arg(localNumber(ctx.c.evaluation.windowStart))
                          .arg(localNumber(ctx.c.evaluation.windowEnd)),
                      9);
-    // Every setting that changes the answer, beside the verdict it gave.
-    layout.paragraph(
-        QObject::tr("Run settings: %1.").arg(runSettingsLine(runSettings(ctx.c, &ctx.r))), 8.5);
     ReportTable t;
     t.header = QStringList{QObject::tr("quantity"), QObject::tr("pantograph"),
                            QObject::tr("computed value"), QObject::tr("criterion"),
