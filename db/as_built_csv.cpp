@@ -1,8 +1,8 @@
 #include "db/as_built_csv.hpp"
 
-#include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
+#include <QObject>
 #include <QSaveFile>
 #include <QTextStream>
 #include <algorithm>
@@ -14,10 +14,6 @@ namespace {
 
 constexpr int kMaxErrors = 5;
 constexpr int kMaxRows = 1000000;
-
-QString tr(const char* s) {
-    return QCoreApplication::translate("AsBuiltCsv", s);
-}
 
 QString number(double v, int decimals) {
     return QString::number(v, 'f', decimals);
@@ -34,7 +30,7 @@ bool readTable(const QString& path, Table& t, QStringList& errors) {
     QFile file(path);
     const QString name = QFileInfo(path).fileName();
     if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
-        errors << tr("%1: cannot be read (%2).").arg(name, file.errorString());
+        errors << QObject::tr("%1: cannot be read (%2).").arg(name, file.errorString());
         return false;
     }
     QTextStream in(&file);
@@ -52,15 +48,16 @@ bool readTable(const QString& path, Table& t, QStringList& errors) {
             continue;
         }
         if (static_cast<int>(t.rows.size()) >= kMaxRows) {
-            errors
-                << tr("%1, line %2: the file has more than a million rows.").arg(name).arg(lineNo);
+            errors << QObject::tr("%1, line %2: the file has more than a million rows.")
+                          .arg(name)
+                          .arg(lineNo);
             return false;
         }
         t.rows.emplace_back(lineNo, cells);
     }
     if (t.header.isEmpty()) {
-        errors
-            << tr("%1: the file is empty (it needs a header line naming the columns).").arg(name);
+        errors << QObject::tr("%1: the file is empty (it needs a header line naming the columns).")
+                      .arg(name);
         return false;
     }
     return true;
@@ -96,7 +93,7 @@ bool writeScheduleCsv(const QString& path, const std::vector<statics::ScheduleRo
     if (!f.open(QIODevice::WriteOnly | QIODevice::Text) ||
         f.write(scheduleCsv(rows).toUtf8()) < 0 || !f.commit()) {
         if (error)
-            *error = tr("the dropper schedule could not be written to %1 (%2).")
+            *error = QObject::tr("the dropper schedule could not be written to %1 (%2).")
                          .arg(path, f.errorString());
         return false;
     }
@@ -117,8 +114,9 @@ CutLengthsFile readCutLengths(const QString& path) {
     if (cLen < 0)
         cLen = t.header.indexOf("cut_length_m");
     if (cSpan < 0 || cDrop < 0 || cLen < 0) {
-        out.errors << tr("%1: the header must name the columns span, dropper and length_m "
-                         "(the dropper's length as cut, in m).")
+        out.errors << QObject::tr(
+                          "%1: the header must name the columns span, dropper and length_m "
+                          "(the dropper's length as cut, in m).")
                           .arg(name);
         return out;
     }
@@ -126,19 +124,19 @@ CutLengthsFile readCutLengths(const QString& path) {
         if (out.errors.size() >= kMaxErrors)
             break;
         auto fail = [&](const QString& why) {
-            out.errors << tr("%1, line %2: %3").arg(name).arg(line).arg(why);
+            out.errors << QObject::tr("%1, line %2: %3").arg(name).arg(line).arg(why);
         };
         auto index = [&](int col, bool optional, int& v, const char* what) {
             if (col < 0 || col >= cells.size() || cells[col].isEmpty()) {
                 if (!optional)
-                    fail(tr("the %1 number is missing.").arg(tr(what)));
+                    fail(QObject::tr("the %1 number is missing.").arg(QObject::tr(what)));
                 return optional;
             }
             bool ok = false;
             v = cells[col].toInt(&ok);
             if (!ok || v < 1) {
-                fail(tr("the %1 number \"%2\" is not a whole number from 1 on.")
-                         .arg(tr(what), cells[col]));
+                fail(QObject::tr("the %1 number \"%2\" is not a whole number from 1 on.")
+                         .arg(QObject::tr(what), cells[col]));
                 return false;
             }
             --v;
@@ -148,25 +146,25 @@ CutLengthsFile readCutLengths(const QString& path) {
         r.line = line;
         int stitch = 0;
         bool hasStitch = cStitch >= 0 && cStitch < cells.size() && !cells[cStitch].isEmpty();
-        if (!index(cCat, true, r.catenary, QT_TRANSLATE_NOOP("AsBuiltCsv", "catenary")) ||
-            !index(cSpan, hasStitch, r.span, QT_TRANSLATE_NOOP("AsBuiltCsv", "span")) ||
-            !index(cDrop, false, r.dropper, QT_TRANSLATE_NOOP("AsBuiltCsv", "dropper")) ||
+        if (!index(cCat, true, r.catenary, QT_TRANSLATE_NOOP("QObject", "catenary")) ||
+            !index(cSpan, hasStitch, r.span, QT_TRANSLATE_NOOP("QObject", "span")) ||
+            !index(cDrop, false, r.dropper, QT_TRANSLATE_NOOP("QObject", "dropper")) ||
             (hasStitch &&
-             !index(cStitch, false, stitch, QT_TRANSLATE_NOOP("AsBuiltCsv", "stitch support"))))
+             !index(cStitch, false, stitch, QT_TRANSLATE_NOOP("QObject", "stitch support"))))
             continue;
         if (hasStitch)
             r.stitchSupport = stitch;
         bool ok = false;
         r.length = cLen < cells.size() ? cells[cLen].toDouble(&ok) : 0.0;
         if (!ok || !std::isfinite(r.length) || !(r.length > 0.0) || !(r.length < 20.0)) {
-            fail(tr("the length \"%1\" is not a length in m within (0, 20).")
+            fail(QObject::tr("the length \"%1\" is not a length in m within (0, 20).")
                      .arg(cLen < cells.size() ? cells[cLen] : QString()));
             continue;
         }
         out.rows.push_back(r);
     }
     if (out.errors.isEmpty() && out.rows.empty())
-        out.errors << tr("%1: the file has no dropper rows.").arg(name);
+        out.errors << QObject::tr("%1: the file has no dropper rows.").arg(name);
     return out;
 }
 
@@ -179,16 +177,16 @@ QStringList applyCutLengths(SimulationCase& c, const CutLengthsFile& file, const
         if (errors.size() >= kMaxErrors)
             break;
         auto fail = [&](const QString& why) {
-            errors << tr("%1, line %2: %3").arg(name).arg(r.line).arg(why);
+            errors << QObject::tr("%1, line %2: %3").arg(name).arg(r.line).arg(why);
         };
         if (r.catenary >= static_cast<int>(out.catenaries.size())) {
-            fail(tr("the case has no catenary %1.").arg(r.catenary + 1));
+            fail(QObject::tr("the case has no catenary %1.").arg(r.catenary + 1));
             continue;
         }
         Catenary& cat = out.catenaries[static_cast<std::size_t>(r.catenary)];
         if (r.stitchSupport >= 0) {
             if (r.stitchSupport > static_cast<int>(cat.spans.size())) {
-                fail(tr("catenary %1 has no support %2.")
+                fail(QObject::tr("catenary %1 has no support %2.")
                          .arg(r.catenary + 1)
                          .arg(r.stitchSupport + 1));
                 continue;
@@ -197,7 +195,7 @@ QStringList applyCutLengths(SimulationCase& c, const CutLengthsFile& file, const
                                ? cat.spans[static_cast<std::size_t>(r.stitchSupport)].start
                                : cat.lastSupport;
             if (!sup.stitchWire || r.dropper >= static_cast<int>(sup.stitchWire->droppers.size())) {
-                fail(tr("support %1 of catenary %2 has no stitch dropper %3.")
+                fail(QObject::tr("support %1 of catenary %2 has no stitch dropper %3.")
                          .arg(r.stitchSupport + 1)
                          .arg(r.catenary + 1)
                          .arg(r.dropper + 1));
@@ -207,7 +205,7 @@ QStringList applyCutLengths(SimulationCase& c, const CutLengthsFile& file, const
             continue;
         }
         if (r.span >= static_cast<int>(cat.spans.size())) {
-            fail(tr("catenary %1 has no span %2 (it has %3).")
+            fail(QObject::tr("catenary %1 has no span %2 (it has %3).")
                      .arg(r.catenary + 1)
                      .arg(r.span + 1)
                      .arg(cat.spans.size()));
@@ -215,7 +213,7 @@ QStringList applyCutLengths(SimulationCase& c, const CutLengthsFile& file, const
         }
         Span& span = cat.spans[static_cast<std::size_t>(r.span)];
         if (r.dropper >= static_cast<int>(span.droppers.size())) {
-            fail(tr("span %1 of catenary %2 has no dropper %3 (it has %4).")
+            fail(QObject::tr("span %1 of catenary %2 has no dropper %3 (it has %4).")
                      .arg(r.span + 1)
                      .arg(r.catenary + 1)
                      .arg(r.dropper + 1)
@@ -238,8 +236,9 @@ HeightProfileFile readHeightProfile(const QString& path) {
     const int cCat = t.header.indexOf("catenary"), cX = t.header.indexOf("position_m"),
               cH = t.header.indexOf("height_m");
     if (cX < 0 || cH < 0) {
-        out.errors << tr("%1: the header must name the columns position_m and height_m (the "
-                         "contact-wire height in m along the track).")
+        out.errors << QObject::tr(
+                          "%1: the header must name the columns position_m and height_m (the "
+                          "contact-wire height in m along the track).")
                           .arg(name);
         return out;
     }
@@ -248,7 +247,7 @@ HeightProfileFile readHeightProfile(const QString& path) {
         if (out.errors.size() >= kMaxErrors)
             break;
         auto fail = [&](const QString& why) {
-            out.errors << tr("%1, line %2: %3").arg(name).arg(line).arg(why);
+            out.errors << QObject::tr("%1, line %2: %3").arg(name).arg(line).arg(why);
         };
         HeightPoint p;
         p.line = line;
@@ -257,7 +256,7 @@ HeightProfileFile readHeightProfile(const QString& path) {
             bool ok = false;
             p.catenary = cells[cCat].toInt(&ok) - 1;
             if (!ok || p.catenary < 0) {
-                fail(tr("the catenary number \"%1\" is not a whole number from 1 on.")
+                fail(QObject::tr("the catenary number \"%1\" is not a whole number from 1 on.")
                          .arg(cells[cCat]));
                 continue;
             }
@@ -265,19 +264,20 @@ HeightProfileFile readHeightProfile(const QString& path) {
         p.position = cX < cells.size() ? cells[cX].toDouble(&okX) : 0.0;
         p.height = cH < cells.size() ? cells[cH].toDouble(&okH) : 0.0;
         if (!okX || !std::isfinite(p.position)) {
-            fail(tr("the position \"%1\" is not a number in m.")
+            fail(QObject::tr("the position \"%1\" is not a number in m.")
                      .arg(cX < cells.size() ? cells[cX] : QString()));
             continue;
         }
         if (!okH || !std::isfinite(p.height) || !(p.height > 0.0) || !(p.height < 20.0)) {
-            fail(tr("the height \"%1\" is not a contact-wire height in m within (0, 20).")
+            fail(QObject::tr("the height \"%1\" is not a contact-wire height in m within (0, 20).")
                      .arg(cH < cells.size() ? cells[cH] : QString()));
             continue;
         }
         const auto prev = last.find(p.catenary);
         if (prev != last.end() && !(p.position > prev->second)) {
-            fail(tr("the position %1 m does not follow the previous one (%2 m): positions must "
-                    "increase.")
+            fail(QObject::tr(
+                     "the position %1 m does not follow the previous one (%2 m): positions must "
+                     "increase.")
                      .arg(p.position)
                      .arg(prev->second));
             continue;
@@ -286,7 +286,7 @@ HeightProfileFile readHeightProfile(const QString& path) {
         out.points.push_back(p);
     }
     if (out.errors.isEmpty() && out.points.size() < 2)
-        out.errors << tr("%1: the profile needs at least two points.").arg(name);
+        out.errors << QObject::tr("%1: the profile needs at least two points.").arg(name);
     return out;
 }
 
@@ -301,7 +301,7 @@ QStringList applyHeightProfile(SimulationCase& c, const HeightProfileFile& file,
         byCat[p.catenary].push_back(&p);
     for (const auto& [ci, pts] : byCat) {
         if (ci >= static_cast<int>(out.catenaries.size())) {
-            errors << tr("%1, line %2: the case has no catenary %3.")
+            errors << QObject::tr("%1, line %2: the case has no catenary %3.")
                           .arg(name)
                           .arg(pts.front()->line)
                           .arg(ci + 1);
@@ -315,8 +315,9 @@ QStringList applyHeightProfile(SimulationCase& c, const HeightProfileFile& file,
                 Dropper& dr = cat.spans[s].droppers[d];
                 const double x = sx[s] + dr.position;
                 if (pts.size() < 2 || x < pts.front()->position || x > pts.back()->position) {
-                    errors << tr("%1: catenary %2, span %3, dropper %4 at %5 m lies outside the "
-                                 "measured stretch (%6 – %7 m).")
+                    errors << QObject::tr(
+                                  "%1: catenary %2, span %3, dropper %4 at %5 m lies outside the "
+                                  "measured stretch (%6 – %7 m).")
                                   .arg(name)
                                   .arg(ci + 1)
                                   .arg(s + 1)

@@ -342,6 +342,14 @@
         <translation>flecha previa [m]</translation>
     </message>
     <message>
+        <source>dropper length as cut [m]</source>
+        <translation>longitud de la péndola tal como se cortó [m]</translation>
+    </message>
+    <message>
+        <source>statics (design or as built)</source>
+        <translation>estática (de proyecto o de la línea construida)</translation>
+    </message>
+    <message>
         <source>dropper position in the span [m]</source>
         <translation>posición de la péndola en el vano [m]</translation>
     </message>
@@ -858,6 +866,22 @@
         <translation>%1: la fuerza aerodinámica actúa sobre una masa que no existe.</translation>
     </message>
     <message>
+        <source>%1: the as-built line has no static equilibrium: with the droppers that are slack a wire is held by nothing; check the cut lengths.</source>
+        <translation>%1: la línea construida no tiene equilibrio estático: con las péndolas que quedan flojas un hilo no lo sostiene nada; revise las longitudes de corte.</translation>
+    </message>
+    <message>
+        <source>%1: the as-built statics did not reach equilibrium (relative residual %2); check the cut lengths.</source>
+        <translation>%1: la estática de la línea construida no alcanzó el equilibrio (residuo relativo %2); revise las longitudes de corte.</translation>
+    </message>
+    <message>
+        <source>%1: the as-built statics found no equilibrium (the set of slack droppers does not settle); check the cut lengths.</source>
+        <translation>%1: la estática de la línea construida no encontró equilibrio (el conjunto de péndolas flojas no se estabiliza); revise las longitudes de corte.</translation>
+    </message>
+    <message>
+        <source>%1: the as-built statics gave heights that are not finite numbers; check the cut lengths and the line&apos;s tensions.</source>
+        <translation>%1: la estática de la línea construida dio alturas que no son números finitos; revise las longitudes de corte y las tensiones de la línea.</translation>
+    </message>
+    <message>
         <source>%1: the catenary has no spans.</source>
         <translation>%1: la catenaria no tiene vanos.</translation>
     </message>
@@ -872,6 +896,14 @@
     <message>
         <source>%1: the head suspension k_E must be positive.</source>
         <translation>%1: la suspensión del cabezal k_E debe ser positiva.</translation>
+    </message>
+    <message>
+        <source>%1: the length as cut must be within (0, %2) m (got %3 m).</source>
+        <translation>%1: la longitud de corte debe estar en (0, %2) m (es %3 m).</translation>
+    </message>
+    <message>
+        <source>%1: the length as cut must be within (0, 20) m (got %2 m).</source>
+        <translation>%1: la longitud de corte debe estar en (0, 20) m (es %2 m).</translation>
     </message>
     <message>
         <source>%1: the lowest mass needs a positive spring to the roof.</source>
@@ -3722,6 +3754,106 @@ sus resultados aparecerán aquí.</translation>
         <translation>vídeo: cancelado.</translation>
     </message>
     <message>
+        <source>%1: cannot be read (%2).</source>
+        <translation>%1: no se puede leer (%2).</translation>
+    </message>
+    <message>
+        <source>%1, line %2: the file has more than a million rows.</source>
+        <translation>%1, línea %2: el archivo tiene más de un millón de filas.</translation>
+    </message>
+    <message>
+        <source>%1: the file is empty (it needs a header line naming the columns).</source>
+        <translation>%1: el archivo está vacío (necesita una línea de cabecera con los nombres de las columnas).</translation>
+    </message>
+    <message>
+        <source>the dropper schedule could not be written to %1 (%2).</source>
+        <translation>no se pudo escribir el despiece de péndolas en %1 (%2).</translation>
+    </message>
+    <message>
+        <source>%1: the header must name the columns span, dropper and length_m (the dropper&apos;s length as cut, in m).</source>
+        <translation>%1: la cabecera debe nombrar las columnas span, dropper y length_m (la longitud de corte de la péndola, en m).</translation>
+    </message>
+    <message>
+        <source>%1, line %2: %3</source>
+        <translation>%1, línea %2: %3</translation>
+    </message>
+    <message>
+        <source>the %1 number is missing.</source>
+        <translation>falta el número de %1.</translation>
+    </message>
+    <message>
+        <source>the %1 number &quot;%2&quot; is not a whole number from 1 on.</source>
+        <translation>el número de %1 «%2» no es un entero a partir de 1.</translation>
+    </message>
+    <message>
+        <source>catenary</source>
+        <translation>catenaria</translation>
+    </message>
+    <message>
+        <source>stitch support</source>
+        <translation>soporte del atirantado</translation>
+    </message>
+    <message>
+        <source>the length &quot;%1&quot; is not a length in m within (0, 20).</source>
+        <translation>la longitud «%1» no es una longitud en m dentro de (0, 20).</translation>
+    </message>
+    <message>
+        <source>%1: the file has no dropper rows.</source>
+        <translation>%1: el archivo no tiene filas de péndolas.</translation>
+    </message>
+    <message>
+        <source>the case has no catenary %1.</source>
+        <translation>el caso no tiene catenaria %1.</translation>
+    </message>
+    <message>
+        <source>catenary %1 has no support %2.</source>
+        <translation>la catenaria %1 no tiene soporte %2.</translation>
+    </message>
+    <message>
+        <source>support %1 of catenary %2 has no stitch dropper %3.</source>
+        <translation>el soporte %1 de la catenaria %2 no tiene péndola de atirantado %3.</translation>
+    </message>
+    <message>
+        <source>catenary %1 has no span %2 (it has %3).</source>
+        <translation>la catenaria %1 no tiene vano %2 (tiene %3).</translation>
+    </message>
+    <message>
+        <source>span %1 of catenary %2 has no dropper %3 (it has %4).</source>
+        <translation>el vano %1 de la catenaria %2 no tiene péndola %3 (tiene %4).</translation>
+    </message>
+    <message>
+        <source>%1: the header must name the columns position_m and height_m (the contact-wire height in m along the track).</source>
+        <translation>%1: la cabecera debe nombrar las columnas position_m y height_m (la altura del hilo de contacto en m a lo largo de la vía).</translation>
+    </message>
+    <message>
+        <source>the catenary number &quot;%1&quot; is not a whole number from 1 on.</source>
+        <translation>el número de catenaria «%1» no es un entero a partir de 1.</translation>
+    </message>
+    <message>
+        <source>the position &quot;%1&quot; is not a number in m.</source>
+        <translation>la posición «%1» no es un número en m.</translation>
+    </message>
+    <message>
+        <source>the height &quot;%1&quot; is not a contact-wire height in m within (0, 20).</source>
+        <translation>la altura «%1» no es una altura del hilo de contacto en m dentro de (0, 20).</translation>
+    </message>
+    <message>
+        <source>the position %1 m does not follow the previous one (%2 m): positions must increase.</source>
+        <translation>la posición %1 m no sigue a la anterior (%2 m): las posiciones deben crecer.</translation>
+    </message>
+    <message>
+        <source>%1: the profile needs at least two points.</source>
+        <translation>%1: el perfil necesita al menos dos puntos.</translation>
+    </message>
+    <message>
+        <source>%1, line %2: the case has no catenary %3.</source>
+        <translation>%1, línea %2: el caso no tiene catenaria %3.</translation>
+    </message>
+    <message>
+        <source>%1: catenary %2, span %3, dropper %4 at %5 m lies outside the measured stretch (%6 – %7 m).</source>
+        <translation>%1: la catenaria %2, vano %3, péndola %4 en %5 m queda fuera del tramo medido (%6 – %7 m).</translation>
+    </message>
+    <message>
         <source>%1 &quot;%2&quot; is already in the catalogue with other values; give the new one another name.</source>
         <translation>%1 «%2» ya está en el catálogo con otros valores; dé otro nombre al nuevo.</translation>
     </message>
@@ -3932,10 +4064,6 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>%1: is damaged (its pages cannot be read as a database); %2</source>
         <translation>%1: está dañado (sus páginas no se pueden leer como base de datos); %2</translation>
-    </message>
-    <message>
-        <source>%1: cannot be read (%2).</source>
-        <translation>%1: no se puede leer (%2).</translation>
     </message>
     <message>
         <source>%1: is an empty SQLite database, not a Catenaria catalogue; %2</source>
