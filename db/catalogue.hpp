@@ -35,7 +35,7 @@ namespace catenaria::db {
 
 class Catalogue {
   public:
-    static constexpr int kSchemaVersion = 7;
+    static constexpr int kSchemaVersion = 8;
     static constexpr int kApplicationId = 0x43415445;  // "CATE"
 
     enum class OpenMode {
@@ -139,6 +139,7 @@ class Catalogue {
         int pantographs = 0;
         QString line;  // the catenaries' names, joined by " + "
         double wallSeconds = 0.0;
+        QJsonObject caseJson;  // the case as it was run (its settings tell runs apart)
     };
     std::optional<QList<ResultInfo>> listResults(QString* error);
     // A stored result by id: the case as it was run, the result rebuilt from the stored series
@@ -170,7 +171,7 @@ class Catalogue {
         QString name, baseCase;
         QJsonObject definition;
         // The case as the study ran it (the editor's case, unsaved edits included): stored with
-        // the study, never as the catalogue's case. Empty for studies stored before schema 7.
+        // the study, never as the catalogue's case. Empty for studies stored before schema 8.
         QJsonObject baseCaseSnapshot;
         QDateTime createdAt;  // UTC
         std::vector<StudyRun> runs;

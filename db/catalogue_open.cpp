@@ -106,7 +106,10 @@ int addedIn(const QString& table, const QString& column) {
         {{"cases", "moving_window_ahead_m"}, 6},
         {{"cases", "moving_window_behind_m"}, 6},
         {{"cases", "moving_window_attenuation"}, 6},
-        {{"studies", "base_case_json"}, 7},
+        {{"droppers", "cut_length_m"}, 7},
+        {{"stitch_droppers", "cut_length_m"}, 7},
+        {{"cases", "statics_mode"}, 7},
+        {{"studies", "base_case_json"}, 8},
     };
     const auto it = added.find({table, column});
     return it == added.end() ? 1 : it->second;
@@ -123,7 +126,7 @@ constexpr JsonColumn kJsonColumns[] = {
     {"results", "settings", "object"},
     {"results", "summary", "object"},
     {"studies", "definition", "object"},
-    {"studies", "base_case_json", "object"},  // NULL for studies stored before schema 7
+    {"studies", "base_case_json", "object"},  // NULL for studies stored before schema 8
     {"study_runs", "parameter_values", "array"},
     {"study_runs", "run_case", "object"},
     {"study_runs", "statistics", "object"},
@@ -479,7 +482,8 @@ bool Catalogue::migrate(int from, QString* error) {
         ":/catalogue/migrations/004_studies.sql",
         ":/catalogue/migrations/005_stitch_wires_and_static_force_at.sql",
         ":/catalogue/migrations/006_moving_window.sql",
-        ":/catalogue/migrations/007_study_base_case.sql"};
+        ":/catalogue/migrations/007_as_built_droppers.sql",
+        ":/catalogue/migrations/008_study_base_case.sql"};
     static_assert(std::size(kSteps) == kSchemaVersion + 1);
     if (from < 1 || from > kSchemaVersion)
         return fail(error, QObject::tr("%1: has an impossible catalogue schema number (%2).")

@@ -78,8 +78,11 @@ QJsonObject studyRunStatistics(const SimulationCase& c, const dynamics::Simulati
         o["checks_failed"] = j.checksFailed;
         pantos.append(o);
     }
+    // As built (issue 23): the droppers slack in the sample's static state, counted not refused.
     return QJsonObject{{"pantographs", pantos},
-                       {"uplift_mm", study::statisticValue(r, 0, study::Statistic::UpliftMm)}};
+                       {"uplift_mm", study::statisticValue(r, 0, study::Statistic::UpliftMm)},
+                       {"static_slack_droppers", r.staticSlackDroppers},
+                       {"largest_static_slack_mm", r.largestStaticSlack * 1e3}};
 }
 
 StudyAccount accountStudy(const std::vector<StudyRunRecord>& runs, int pantographs) {
@@ -89,7 +92,9 @@ StudyAccount accountStudy(const std::vector<StudyRunRecord>& runs, int pantograp
     a.pantographs.assign(static_cast<std::size_t>(std::max(0, pantographs)), {});
     for (auto& p : a.pantographs)
         p.worstRatio = nan;
-    std::vector<std::vector<double>> ratios(a.pantographs.size());
+    std::vector<study::PantographJudgement> overRuns(a.pantographs.size());
+    for (auto& j : overRuns)
+        j.worstRatio = nan;
     for (const StudyRunRecord& r : runs) {
         if (!r.done) {
             if (!r.error.isEmpty()) {
@@ -104,9 +109,13 @@ StudyAccount accountStudy(const std::vector<StudyRunRecord>& runs, int pantograp
             const QJsonObject o = ps.at(static_cast<int>(p)).toObject();
             const QJsonValue v = o.value("limit_ratio");
             const double x = v.isDouble() ? v.toDouble() : nan;
-            ratios[p].push_back(x);
             auto& ap = a.pantographs[p];
-            ap.runsFailing += o.value("checks_failed").toInt() > 0 ? 1 : 0;
+            const int failedChecks = o.value("checks_failed").toInt();
+            ap.runsFailing += failedChecks > 0 ? 1 : 0;
+            overRuns[p].checksFailed += failedChecks;
+            if (std::isfinite(x) &&
+                (std::isnan(overRuns[p].worstRatio) || x > overRuns[p].worstRatio))
+                overRuns[p].worstRatio = x;
             if (std::isfinite(x) && (std::isnan(ap.worstRatio) || x > ap.worstRatio)) {
                 ap.worstRatio = x;
                 ap.worstStatistic = o.value("limit_statistic").toString();
@@ -114,7 +123,7 @@ StudyAccount accountStudy(const std::vector<StudyRunRecord>& runs, int pantograp
             }
         }
     }
-    a.governing = study::governingPantograph(ratios);
+    a.governing = study::governingPantograph(overRuns);
     return a;
 }
 

@@ -33,11 +33,10 @@ bool isLineWide(Statistic s);  // the same value for every pantograph
 // The value of statistic s for pantograph p (0-based) of a finished run.
 double statisticValue(const dynamics::SimulationResult& r, int pantograph, Statistic s);
 
-// How close one pantograph of a finished run comes to the limits the run's verdict judges it
-// against (post::assessRun: Fm ≤ Fm,max(v), σ ≤ 0.3·Fm, Fm − 3σ > 0, loss ≤ NQ(v)): the largest
-// ratio of a value to its limit (σ / 0.3·Fm, Fm / Fm,max, 3σ / Fm, loss / NQ), above 1 when the
-// check fails, and the statistic that gives it. NaN ratio for a pantograph that was not judged
-// (it never crossed the evaluation window).
+// One pantograph's share of a finished run's verdict (post::assessRun, its PantographVerdict):
+// its failed checks, its largest utilisation of a limit (σ / 0.3·Fm, Fm / Fm,max, 3σ / Fm,
+// loss / NQ; above 1 the check fails) and the statistic of that check. NaN ratio for a
+// pantograph that was not judged (it never crossed the evaluation window).
 struct PantographJudgement {
     int checksFailed = 0;
     double worstRatio = 0.0;
@@ -46,10 +45,10 @@ struct PantographJudgement {
 std::vector<PantographJudgement> judgePantographs(const SimulationCase& c,
                                                   const dynamics::SimulationResult& r);
 
-// The governing pantograph of a study (0-based): the one whose worst ratio to a limit over the
-// runs done is largest (ratios[p][run], NaN for runs not done or not judged); ties go to the
-// pantograph with more failing runs, then to the first. -1 when no pantograph was judged.
-int governingPantograph(const std::vector<std::vector<double>>& ratios);
+// The governing pantograph of a study (0-based), by the verdict's own rule summed over the runs
+// done: the most failed checks, then the largest utilisation. checksFailed[p] is the sum over
+// the runs, worstRatio[p] the largest (NaN: never judged, skipped). -1 when none was judged.
+int governingPantograph(const std::vector<PantographJudgement>& overRuns);
 
 // Percentile p ∈ [0, 100] of the values, linear between order statistics (Hyndman–Fan type 7,
 // as numpy's default). NaN for an empty set.

@@ -3,8 +3,9 @@
 #  - exit 1, the summary and study.json say "1 of 2 runs done, 1 failed" with the run and its
 #    reason, study.csv marks it failed with its reason;
 #  - --allow-failures: exit 0, the same account;
-#  - `study --json` gives the statistics of both pantographs and names the governing one, the
-#    one whose σ / 0.3·Fm (or Fm / Fm,max, loss / NQ) is largest, checked here from the numbers.
+#  - `study --json` gives the statistics of both pantographs and names the governing one (the
+#    verdict's rule: most failed checks, then the largest ratio to a limit), checked here from
+#    the numbers.
 include(${CMAKE_CURRENT_LIST_DIR}/study_support.cmake)
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
@@ -61,9 +62,10 @@ string(JSON verdicts LENGTH "${json}" pantograph_verdicts)
 if(NOT pantographs EQUAL 2 OR NOT verdicts EQUAL 2)
   message(FATAL_ERROR "study --json: not every pantograph: ${json}")
 endif()
-# The governing pantograph from the numbers: the largest of σ / 0.3·Fm, Fm / Fm,max(280 km/h)
-# = Fm / 146.048 N and loss / NQ = loss / 0.2 % (the one run done is at 280 km/h), in parts per
-# million (CMake has integers only: decimals are read as micro-units).
+# The governing pantograph from the numbers, by the verdict's rule: the most failed checks, then
+# the largest of σ / 0.3·Fm, Fm / Fm,max(280 km/h) = Fm / 146.048 N, 3σ / Fm and loss / NQ =
+# loss / 0.2 % (the one run done is at 280 km/h), in parts per million (CMake has integers
+# only: decimals are read as micro-units).
 function(micro x out_var)
   if(x MATCHES "e-")
     set(${out_var} 0 PARENT_SCOPE)  # below a millionth
@@ -80,6 +82,7 @@ function(micro x out_var)
 endfunction()
 set(best 0)
 set(best_ppm -1)
+set(best_fails -1)
 foreach(p 0 1)
   string(JSON fm GET "${json}" points 0 pantographs ${p} statistics mean_N median)
   string(JSON sigma GET "${json}" points 0 pantographs ${p} statistics sigma_N median)
@@ -92,7 +95,18 @@ foreach(p 0 1)
   math(EXPR ppm "${sigma_u} * 10000000 / (3 * ${fm_u})")
   math(EXPR mean_ppm "${fm_u} * 1000 / 146048")
   math(EXPR loss_ppm "${loss_u} * 5")
-  foreach(other ${mean_ppm} ${loss_ppm})
+  math(EXPR statmin_ppm "${sigma_u} * 3000000 / ${fm_u}")
+  # The verdict's failed checks: σ > 0.3·Fm, Fm > Fm,max, Fm − 3σ ≤ 0, loss > NQ.
+  set(fails 0)
+  foreach(u ${ppm} ${mean_ppm} ${loss_ppm})
+    if(u GREATER 1000000)
+      math(EXPR fails "${fails} + 1")
+    endif()
+  endforeach()
+  if(NOT statmin_ppm LESS 1000000)
+    math(EXPR fails "${fails} + 1")
+  endif()
+  foreach(other ${mean_ppm} ${loss_ppm} ${statmin_ppm})
     if(other GREATER ppm)
       set(ppm ${other})
     endif()
@@ -101,8 +115,10 @@ foreach(p 0 1)
   if(diff GREATER 20 OR diff LESS -20)
     message(FATAL_ERROR "pantograph ${p}: worst ratio ${stored}, expected ${ppm} ppm (Fm ${fm} N, σ ${sigma} N, loss ${loss} %)")
   endif()
-  message(STATUS "pantograph ${p}: Fm ${fm} N, σ ${sigma} N, loss ${loss} %: worst ratio to a limit ${stored}")
-  if(ppm GREATER best_ppm)
+  message(STATUS "pantograph ${p}: Fm ${fm} N, σ ${sigma} N, loss ${loss} %: worst ratio to a limit ${stored}, ${fails} checks failed")
+  # The verdict's rule: the most failed checks, then the largest ratio.
+  if(fails GREATER best_fails OR (fails EQUAL best_fails AND ppm GREATER best_ppm))
+    set(best_fails ${fails})
     set(best_ppm ${ppm})
     math(EXPR best "${p} + 1")
   endif()

@@ -42,6 +42,7 @@ TEST_CASE("each pantograph of a run is judged as the verdict judges it", "[study
     int failedSecond = 0;
     for (const auto& k : v.checks)
         failedSecond += k.pantograph == 1 && !k.passed();
+    REQUIRE(v.governing == 1);  // the run's own verdict names the same one
     CHECK(j[0].checksFailed == 0);
     CHECK(j[1].checksFailed == failedSecond);
     CHECK(j[1].checksFailed >= 1);
@@ -52,11 +53,17 @@ TEST_CASE("each pantograph of a run is judged as the verdict judges it", "[study
     CHECK(j[1].worstRatio == Approx(42.5 / (0.3 * 118.7)));
     CHECK(j[1].worstRatio > 1.0);
 
-    // The governing pantograph over the runs: the largest ratio, runs not done (NaN) skipped.
+    // The governing pantograph over the runs: the most failed checks, then the largest ratio;
+    // a pantograph never judged (NaN) is skipped.
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    CHECK(study::governingPantograph({{j[0].worstRatio, nan}, {j[1].worstRatio, nan}}) == 1);
-    CHECK(study::governingPantograph({{1.2, 0.5}, {0.9, 1.1}}) == 0);
-    CHECK(study::governingPantograph({{nan}, {nan}}) == -1);
+    using J = study::PantographJudgement;
+    CHECK(study::governingPantograph({j[0], j[1]}) == 1);
+    CHECK(study::governingPantograph(
+              {J{0, 1.2, study::Statistic::Sigma}, J{0, 1.1, study::Statistic::Sigma}}) == 0);
+    CHECK(study::governingPantograph(
+              {J{1, 1.2, study::Statistic::Sigma}, J{2, 1.1, study::Statistic::Sigma}}) == 1);
+    CHECK(study::governingPantograph(
+              {J{0, nan, study::Statistic::Sigma}, J{0, nan, study::Statistic::Sigma}}) == -1);
     CHECK(study::governingPantograph({}) == -1);
 
     // A trailing pantograph that never reached the window is not judged.
@@ -64,7 +71,7 @@ TEST_CASE("each pantograph of a run is judged as the verdict judges it", "[study
     const auto k = study::judgePantographs(c, r);
     CHECK(std::isnan(k[1].worstRatio));
     CHECK(k[1].checksFailed == 0);
-    CHECK(study::governingPantograph({{k[0].worstRatio}, {k[1].worstRatio}}) == 0);
+    CHECK(study::governingPantograph(k) == 0);
 }
 
 TEST_CASE("a large contact loss is the worst ratio when it is, and Fm − 3σ < 0 fails too",

@@ -131,20 +131,30 @@ TEST_CASE(
     // The runs are of the editor's case, unsaved mesh included.
     CHECK(runs[0].runCase.solver.maxElementLength == Approx(1.0));
 
-    // Every pantograph has its statistics; the governing one, found again from the criteria.
+    // Every pantograph has its statistics; the governing one, found again from the criteria by
+    // the verdict's rule over the runs: the most failed checks, then the largest utilisation.
     double worst[2] = {-1.0, -1.0};
+    int failedChecks[2] = {0, 0};
     for (int r = 0; r < 2; ++r) {
         REQUIRE(runs[r].statistics["pantographs"].toArray().size() == 2);
         const double v = msToKmh(runs[r].runCase.operation.speed);
         for (int p = 0; p < 2; ++p) {
             const double fm = stat(runs[r], p, "mean_N"), sigma = stat(runs[r], p, "sigma_N");
+            const double loss = stat(runs[r], p, "loss_percent");
             CHECK(sigma > 0.0);
-            worst[p] = std::max({worst[p], sigma / (0.3 * fm), fm / post::en50367MaxMeanForceAc(v),
-                                 stat(runs[r], p, "loss_percent") / post::tsiArcingLimitAc(v)});
+            const double use[] = {sigma / (0.3 * fm), fm / post::en50367MaxMeanForceAc(v),
+                                  3.0 * sigma / fm, loss / post::tsiArcingLimitAc(v)};
+            for (double u : use) {
+                worst[p] = std::max(worst[p], u);
+                failedChecks[p] += u > 1.0 ? 1 : 0;
+            }
         }
     }
     CHECK(stat(runs[0], 0, "sigma_N") != stat(runs[0], 1, "sigma_N"));
-    const int governing = worst[1] > worst[0] ? 1 : 0;
+    const int governing = failedChecks[1] > failedChecks[0] ||
+                                  (failedChecks[1] == failedChecks[0] && worst[1] > worst[0])
+                              ? 1
+                              : 0;
     CHECK(page->account().governing == governing);
     auto* selector = child<QComboBox>(w, "studyPantograph");
     REQUIRE(selector->count() == 2);

@@ -76,7 +76,7 @@ void addVerdictPage(ReportLayout& layout, const ReportContext& ctx,
     t.rightAligned = {1, 2};
     for (const post::Check& k : ctx.verdict.checks) {
         t.rows << QStringList{quantityName(k.quantity), pantographLabel(k.pantograph),
-                              quantityValue(k.quantity, k.value), criterionText(k, ctx.speedKmh()),
+                              checkValue(k), criterionText(k, ctx.speedKmh()),
                               outcomeWord(k.outcome)};
         t.fills << QList<QColor>{QColor(), QColor(), QColor(), QColor(), outcomeColour(k.outcome)};
     }
