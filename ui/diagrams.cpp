@@ -330,7 +330,7 @@ void positionTime(QCustomPlot& p, const SimulationCase& c, const dynamics::Simul
     // contact-wire height at the first support of the first catenary, where its springs are
     // unstressed; the support traces are uplifts above their own static height.
     auto* datum =
-        new QCPTextElement(&p, brokenIntoLines(datumExplanation(c), 80), QFont("DejaVu Sans", 8));
+        new QCPTextElement(&p, brokenIntoLines(datumExplanation(c), 110), QFont("DejaVu Sans", 8));
     datum->setTextColor(QColor(70, 70, 70));
     p.plotLayout()->insertRow(1);
     p.plotLayout()->addElement(1, 0, datum);
@@ -372,7 +372,7 @@ void positionTime(QCustomPlot& p, const SimulationCase& c, const dynamics::Simul
             auto* g = p.addGraph();
             addDecimated(g, t, y);
             g->setPen(QPen(kSupportColours[shown % 5], 1.4, kSupportStyles[shown % 5]));
-            g->setName(QObject::tr("uplift at the support x = %1 m").arg(localNumber(xs, 1)));
+            g->setName(QObject::tr("contact-wire uplift at support x = %1 m").arg(localNumber(xs)));
             ++shown;
             break;  // overlapping catenaries: the first support at that x
         }

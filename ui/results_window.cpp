@@ -128,6 +128,9 @@ ResultsWindow::ResultsWindow(QWidget* parent) : QWidget(parent) {
         tr("Each row is one check of the run against a criterion: the value "
            "computed, the limit with its source, and the verdict in words and "
            "colour. docs/criteria.md gives the source of every criterion."));
+    // Wide enough for the criterion to read in a few lines beside the short columns, however
+    // narrow the diagrams' legends let the pane become (they fit any width, ui/plots).
+    m_stats->setMinimumWidth(560);
     sv->addWidget(m_stats, 3);
     m_reportedTitle = new QLabel(tr("Further values (no criterion for this case)"));
     sv->addWidget(m_reportedTitle);

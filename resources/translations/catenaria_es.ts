@@ -2630,8 +2630,8 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>pantógrafo %1, masa %2</translation>
     </message>
     <message>
-        <source>uplift at the support x = %1 m</source>
-        <translation>elevación en el apoyo x = %1 m</translation>
+        <source>contact-wire uplift at support x = %1 m</source>
+        <translation>elevación del hilo de contacto en el apoyo x = %1 m</translation>
     </message>
     <message>
         <source>position along the line [m]</source>

@@ -411,6 +411,9 @@ TEST_CASE("signoff: the distribution of forces of every pantograph, and the gove
         judged.insert(res->statistics()->item(row, 1)->data(Qt::UserRole).toInt());
     CHECK(judged.count(0) == 1u);
     CHECK(judged.count(1) == 1u);
+    showResultsPage(*res, "Statistics");
+    res->resize(1500, 900);
+    test::saveScreenshot(*res, "signoff_verdict_two_pantographs");
 
     // The Distribution page: a choice of pantograph, at the governing one after the run.
     showResultsPage(*res, "Distribution of forces");
@@ -545,7 +548,7 @@ TEST_CASE("signoff: the position / time diagram traces the uplift supports chose
     plot->replot();
     QStringList traces;
     for (int i = 0; i < plot->plottableCount(); ++i)
-        if (plot->plottable(i)->name().startsWith("uplift at the support"))
+        if (plot->plottable(i)->name().startsWith("contact-wire uplift at support"))
             traces << plot->plottable(i)->name();
     CHECK(traces ==
           QStringList{"uplift at the support x = 240.0 m", "uplift at the support x = 300.0 m",

@@ -2,8 +2,9 @@
 // its mass matrix and HHT-α), finite-element length, time step, contact, moving window,
 // low-pass filter, evaluation window, uplift supports and the run's extent. One list for the
 // results window's inputs panel, the Compare runs table (a row per setting, the cells that
-// differ between runs marked), the calculation note's page 1 and the tests; summary.json
-// writes the same settings as numbers (db/result_export.cpp). GUI thread (translations).
+// differ between runs marked) and the run list (the settings that tell a case's runs apart);
+// the calculation note gives the same settings in §2 and Appendix A, summary.json as numbers
+// (db/result_export.cpp). GUI thread (translations).
 #pragma once
 
 #include <QList>
