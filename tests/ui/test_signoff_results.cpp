@@ -550,9 +550,10 @@ TEST_CASE("signoff: the position / time diagram traces the uplift supports chose
     for (int i = 0; i < plot->plottableCount(); ++i)
         if (plot->plottable(i)->name().startsWith("contact-wire uplift at support"))
             traces << plot->plottable(i)->name();
-    CHECK(traces ==
-          QStringList{"uplift at the support x = 240.0 m", "uplift at the support x = 300.0 m",
-                      "uplift at the support x = 345.0 m", "uplift at the support x = 405.0 m"});
+    CHECK(traces == QStringList{"contact-wire uplift at support x = 240 m",
+                                "contact-wire uplift at support x = 300 m",
+                                "contact-wire uplift at support x = 345 m",
+                                "contact-wire uplift at support x = 405 m"});
     // Whole legends: the legend fits the plot, each entry inside it.
     QCPLegend* legend = plot->legend;
     REQUIRE(legend->visible());
