@@ -183,6 +183,10 @@ QJsonObject summaryJson(const SimulationCase& c, const dynamics::SimulationResul
         {"wall_s", r.wallSeconds},
         {"statics_s", r.staticsSeconds},
         {"max_slack_droppers", r.maxSlackDroppers},
+        // The statics the line was hung by (docs/case-format.md, "The line as built").
+        {"statics", QJsonObject{{"mode", r.asBuiltStatics ? "as_built" : "design"},
+                                {"static_slack_droppers", r.staticSlackDroppers},
+                                {"largest_static_slack_mm", r.largestStaticSlack * 1e3}}},
         {"pantographs", pantos}};
     // The moving window (core/dynamics/moving_window.hpp): its settings, its lengths and, per
     // support, when

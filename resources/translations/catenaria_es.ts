@@ -3626,6 +3626,22 @@ sus resultados aparecerán aquí.</translation>
         <translation>activada: %1 por delante, %2 por detrás, reflexión residual ε = %3 %</translation>
     </message>
     <message>
+        <source>design (dropper lengths computed from the drawing)</source>
+        <translation>de proyecto (longitudes de péndola calculadas a partir del plano)</translation>
+    </message>
+    <message>
+        <source>as built (droppers of the lengths as cut)</source>
+        <translation>tal como se construyó (péndolas de las longitudes de corte)</translation>
+    </message>
+    <message>
+        <source>as built (droppers of the lengths as cut), none slack</source>
+        <translation>tal como se construyó (péndolas de las longitudes de corte), ninguna floja</translation>
+    </message>
+    <message numerus="yes">
+        <source>as built (droppers of the lengths as cut), %n slack, largest slack %1 mm</source>
+        <translation><numerusform>tal como se construyó (péndolas de las longitudes de corte), %n floja, holgura máxima %1 mm</numerusform><numerusform>tal como se construyó (péndolas de las longitudes de corte), %n flojas, holgura máxima %1 mm</numerusform></translation>
+    </message>
+    <message>
         <source>penalty, %1 N/m</source>
         <translation>penalización, %1 N/m</translation>
     </message>
@@ -3648,6 +3664,10 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>no support</source>
         <translation>ningún apoyo</translation>
+    </message>
+    <message>
+        <source>statics of the line</source>
+        <translation>estática de la línea</translation>
     </message>
     <message>
         <source>Speed (km/h)</source>

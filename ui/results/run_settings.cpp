@@ -42,6 +42,18 @@ QString movingWindow(const SimulationCase& c, const dynamics::SimulationResult* 
         .arg(length(ahead), length(behind), eps);
 }
 
+QString staticsMode(const SimulationCase& c, const dynamics::SimulationResult* r) {
+    if (!usesAsBuiltStatics(c))
+        return QObject::tr("design (dropper lengths computed from the drawing)");
+    if (!r)
+        return QObject::tr("as built (droppers of the lengths as cut)");
+    if (r->staticSlackDroppers == 0)
+        return QObject::tr("as built (droppers of the lengths as cut), none slack");
+    return QObject::tr("as built (droppers of the lengths as cut), %n slack, largest slack %1 mm",
+                       nullptr, r->staticSlackDroppers)
+        .arg(localNumber(r->largestStaticSlack * 1e3, 1));
+}
+
 }  // namespace
 
 QList<RunSetting> runSettings(const SimulationCase& c, const dynamics::SimulationResult* r) {
@@ -70,7 +82,8 @@ QList<RunSetting> runSettings(const SimulationCase& c, const dynamics::Simulatio
                                          : QObject::tr("x = %1 m").arg(supports.join(", "))}
         << RunSetting{"run", QObject::tr("run of the leading pantograph"),
                       QObject::tr("%1–%2 m").arg(localNumber(c.operation.startX, 1),
-                                                 localNumber(c.operation.endX, 1))};
+                                                 localNumber(c.operation.endX, 1))}
+        << RunSetting{"statics", QObject::tr("statics of the line"), staticsMode(c, r)};
     return out;
 }
 

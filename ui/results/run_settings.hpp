@@ -1,6 +1,7 @@
 // The settings of a run that change its answer, in words, in one fixed order: integrator (with
 // its mass matrix and HHT-α), finite-element length, time step, contact, moving window,
-// low-pass filter, evaluation window, uplift supports and the run's extent. One list for the
+// low-pass filter, evaluation window, uplift supports, the run's extent and the statics
+// (design or as built). One list for the
 // results window's inputs panel, the Compare runs table (a row per setting, the cells that
 // differ between runs marked) and the run list (the settings that tell a case's runs apart);
 // the calculation note gives the same settings in §2 and Appendix A, summary.json as numbers
@@ -17,7 +18,8 @@ namespace catenaria::ui {
 
 struct RunSetting {
     QString key;    // stable, untranslated: "integrator", "element", "time_step", "contact",
-                    // "moving_window", "filter", "window", "uplift_supports", "run"
+                    // "moving_window", "filter", "window", "uplift_supports", "run",
+                    // "statics" (design or as built, docs/case-format.md)
     QString label;  // "time step"
     QString value;  // "0.5 ms"
 };
