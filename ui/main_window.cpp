@@ -47,7 +47,9 @@
 #include "db/result_export.hpp"
 #include "model/reference_cases.hpp"
 #include "ui/catalogue_report_pdf.hpp"
+#include "ui/editor/case_edit_command.hpp"
 #include "ui/editor/case_editor.hpp"
+#include "ui/core_text.hpp"
 #include "ui/export/export_file_name.hpp"
 #include "ui/export/report_pdf.hpp"
 #include "ui/export/title_block_dialog.hpp"
@@ -62,33 +64,6 @@
 #include "ui/video_export.hpp"
 
 namespace catenaria::ui {
-namespace {
-
-// An edit of the case, undone by restoring the case before it. It reaches the editor through
-// the window's pointer: a language change rebuilds the editor and keeps the undo history.
-class CaseEdit : public QUndoCommand {
-  public:
-    CaseEdit(CaseEditor* const* editor, SimulationCase before, SimulationCase after)
-        : QUndoCommand(QObject::tr("edit")),
-          m_editor(editor),
-          m_before(std::move(before)),
-          m_after(std::move(after)) {}
-    void undo() override { (*m_editor)->setCase(m_before); }
-    void redo() override {
-        if (m_first) {
-            m_first = false;
-            return;
-        }
-        (*m_editor)->setCase(m_after);
-    }
-
-  private:
-    CaseEditor* const* m_editor;
-    SimulationCase m_before, m_after;
-    bool m_first = true;
-};
-
-}  // namespace
 
 MainWindow::MainWindow(const QString& cataloguePath, QWidget* parent) : QMainWindow(parent) {
     setWindowTitle(tr("Catenaria — pantograph–catenary interaction"));
@@ -135,6 +110,11 @@ MainWindow::MainWindow(const QString& cataloguePath, QWidget* parent) : QMainWin
     m_resultsDock = new QDockWidget(tr("Results"), this);
     m_resultsDock->setObjectName("resultsDock");
     m_resultsDock->setWidget(m_results);
+    m_noResults = new QLabel(m_resultsDock);
+    m_noResults->setObjectName("noResults");
+    m_noResults->setAlignment(Qt::AlignCenter);
+    m_noResults->setWordWrap(true);
+    m_noResults->hide();
     addDockWidget(Qt::RightDockWidgetArea, m_resultsDock);
     resizeDocks({m_resultsDock}, {760}, Qt::Horizontal);
     m_help = new HelpWindow(this);
@@ -175,6 +155,7 @@ MainWindow::MainWindow(const QString& cataloguePath, QWidget* parent) : QMainWin
                 m_lastResultInputs = c;
                 updateExports();
                 m_results->setRun(c, r);
+                showResultsOfThisCase(true);
                 m_overlaid = previous;
                 if (previous)
                     m_results->overlayPrevious(previous);
@@ -224,10 +205,11 @@ MainWindow::~MainWindow() {
     m_runner->cancel();
 }
 
-void MainWindow::connectEditor() {
+void MainWindow::addStudyPage() {
     // The Study page: the open case run many times (ui/study/study_page.*); its runs open in
     // the results window, and the case is saved before a study is stored with it.
     auto* study = new StudyPage;
+    m_study = study;
     m_editor->addPage(study, tr("Study"));
     study->setCatalogue(m_catalogue.get());
     connect(study, &StudyPage::saveCaseRequested, this, [this] {
@@ -238,15 +220,105 @@ void MainWindow::connectEditor() {
     connect(study, &StudyPage::openRun, this,
             [this](const SimulationCase& c, std::shared_ptr<const dynamics::SimulationResult> r) {
                 m_results->setRun(c, r);
+                showResultsOfThisCase(true);
                 showResults();
             });
+}
+
+void MainWindow::connectEditor() {
+    addStudyPage();
     connect(m_editor, &CaseEditor::edited, this, [this](const SimulationCase& before) {
-        m_undo->push(new CaseEdit(&m_editor, before, m_editor->currentCase()));
-        setModified(true);
+        auto* edit = new CaseEditCommand(&m_editor, before, m_editor->currentCase());
+        if (edit->isEmpty()) {  // the same value again: nothing to undo
+            delete edit;
+            return;
+        }
+        m_undo->push(edit);
+        updateModified();
     });
     connect(m_editor, &CaseEditor::notice, this, [this](const QString& m) { say(m); });
-    connect(m_editor, &CaseEditor::validityChanged, m_run,
-            [this](bool ok) { m_run->setEnabled(ok && !isRunning()); });
+    connect(m_editor, &CaseEditor::validityChanged, m_run, [this](bool ok) {
+        m_run->setEnabled(ok && !isRunning());
+        updateUndoActions();  // input typed but not taken can be undone
+    });
+}
+
+void MainWindow::undoLastEdit() {
+    if (isRunning())
+        return;
+    const QStringList pending = m_editor->pendingInput();
+    if (!pending.isEmpty()) {
+        m_editor->discardPendingInput();
+        say(tr("Undone: %1 The field shows the case's value again.")
+                .arg(coreTexts(pending).join(' ')));
+        updateUndoActions();
+        return;
+    }
+    m_undo->undo();
+}
+
+void MainWindow::updateUndoActions() {
+    if (!m_undoAction)
+        return;
+    const bool pending = m_editor && !m_editor->pendingInput().isEmpty();
+    m_undoAction->setEnabled(!isRunning() && (m_undo->canUndo() || pending));
+    m_redoAction->setEnabled(!isRunning() && m_undo->canRedo());
+}
+
+void MainWindow::updateModified() {
+    setModified(!m_undo->isClean() || m_neverSaved);
+}
+
+void MainWindow::showResultsOfThisCase(bool hasResult) {
+    if (hasResult) {
+        if (m_resultsDock->widget() != m_results) {
+            m_noResults->hide();
+            m_resultsDock->setWidget(m_results);
+            m_results->show();
+        }
+        return;
+    }
+    m_noResults->setText(tr("No result of %1 yet: Run (F5) computes it.")
+                             .arg(QString::fromStdString(m_editor->currentCase().name)));
+    if (m_resultsDock->widget() != m_noResults) {
+        m_results->hide();
+        m_resultsDock->setWidget(m_noResults);
+        m_noResults->show();
+    }
+}
+
+bool MainWindow::showOtherCase(const SimulationCase& c, bool fresh) {
+    if (isRunning()) {
+        say(tr("A run is going on: cancel it or wait for it to end before opening another case."),
+            true);
+        return false;
+    }
+    if (auto* study = qobject_cast<StudyPage*>(m_study); study && study->busy()) {
+        say(tr("A study is going on: cancel it on the Study page or wait for it to end before "
+               "opening another case."),
+            true);
+        return false;
+    }
+    m_editor->replaceCase(c, fresh);
+    // A Study page of its own: the previous case's study, chart and table are gone.
+    if (m_study)
+        m_editor->removePage(m_study);
+    addStudyPage();
+    m_editor->tabs()->setCurrentIndex(0);
+    m_undo->clear();
+    m_neverSaved = fresh;
+    updateModified();
+    updateUndoActions();
+    // Another case's result is not this one's: exports wait for this case's own.
+    m_lastResult = nullptr;
+    m_lastResultCase.clear();
+    m_lastResultInputs = SimulationCase{};
+    m_overlaid = nullptr;
+    updateExports();
+    showResultsOfThisCase(false);
+    m_progress->setValue(0);
+    m_progress->setFormat(tr("ready"));
+    return true;
 }
 
 void MainWindow::buildMenus() {
@@ -282,18 +354,14 @@ void MainWindow::buildMenus() {
     redo->setEnabled(false);
     m_undoAction = undo;
     m_redoAction = redo;
-    connect(undo, &QAction::triggered, this, [this] {
-        if (!isRunning())
-            m_undo->undo();
-    });
+    connect(undo, &QAction::triggered, this, &MainWindow::undoLastEdit);
     connect(redo, &QAction::triggered, this, [this] {
         if (!isRunning())
             m_undo->redo();
     });
-    connect(m_undo, &QUndoStack::canUndoChanged, undo,
-            [this](bool can) { m_undoAction->setEnabled(can && !isRunning()); });
-    connect(m_undo, &QUndoStack::canRedoChanged, redo,
-            [this](bool can) { m_redoAction->setEnabled(can && !isRunning()); });
+    connect(m_undo, &QUndoStack::canUndoChanged, undo, [this] { updateUndoActions(); });
+    connect(m_undo, &QUndoStack::canRedoChanged, redo, [this] { updateUndoActions(); });
+    connect(m_undo, &QUndoStack::cleanChanged, this, [this] { updateModified(); });
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
@@ -378,13 +446,9 @@ bool MainWindow::openCase(const QString& name) {
         say(error, true);
         return false;
     }
-    m_editor->setCase(*c);
-    m_undo->clear();
-    setModified(false);
+    if (!showOtherCase(*c, /*fresh=*/false))
+        return false;
     addRecent(name);
-    // Another case's result is not this one's: exports wait for this case's own.
-    m_lastResult = nullptr;
-    m_lastResultCase.clear();
     QString e2;
     // Reopening a case shows its last result: the diagrams and, from the stored wire
     // snapshots, the animation, without recomputing.
@@ -394,6 +458,7 @@ bool MainWindow::openCase(const QString& name) {
         m_lastResultInputs = stored->simulationCase;
         m_overlaid = nullptr;
         m_results->setRun(stored->simulationCase, stored->result, stored->info.createdAt);
+        showResultsOfThisCase(true);
         showResults();
     }
     updateExports();
@@ -435,7 +500,9 @@ bool MainWindow::saveCase() {
     }
     if (db::caseToJson(c) != db::caseToJson(m_editor->currentCase()))
         m_editor->setCase(c);  // the copies' names
-    setModified(false);
+    m_undo->setClean();
+    m_neverSaved = false;
+    updateModified();
     addRecent(QString::fromStdString(m_editor->currentCase().name));
     say(tr("Saved %1.").arg(QString::fromStdString(m_editor->currentCase().name)));
     return true;
@@ -451,6 +518,8 @@ void MainWindow::saveCaseAs() {
     SimulationCase c = m_editor->currentCase();
     c.name = name.toStdString();
     m_editor->setCase(c);
+    m_neverSaved = true;  // until the new name is saved
+    updateModified();
     saveCase();
 }
 
@@ -458,14 +527,12 @@ void MainWindow::newCase() {
     if (!confirmDiscard())
         return;
     SimulationCase c = en50318Case(250.0);
-    c.name = "new case";
+    c.name = m_editor->unusedName("cases", tr("new case")).toStdString();
     c.description.clear();
-    m_editor->setCase(c);
-    m_undo->clear();
-    setModified(true);
-    m_lastResult = nullptr;  // the previous case's result is not the new case's
-    m_lastResultCase.clear();
-    updateExports();
+    c.provenance.clear();
+    if (showOtherCase(c, /*fresh=*/true))
+        say(tr("New case: its run range, evaluation window and uplift supports follow its line "
+               "until you set them."));
 }
 
 void MainWindow::runCase() {
@@ -510,7 +577,8 @@ void MainWindow::setRunning(bool running) {
     m_editor->setReadOnly(running);
     m_run->setEnabled(!running && m_editor->problems().isEmpty());
     m_cancel->setEnabled(running);
-    m_undoAction->setEnabled(!running && m_undo->canUndo());
+    const bool pending = !m_editor->pendingInput().isEmpty();
+    m_undoAction->setEnabled(!running && (m_undo->canUndo() || pending));
     m_redoAction->setEnabled(!running && m_undo->canRedo());
 }
 

@@ -21,6 +21,7 @@ class QMenu;
 class QDialog;
 class QDockWidget;
 class QScrollArea;
+class QLabel;
 
 namespace catenaria::ui {
 
@@ -28,6 +29,7 @@ class CaseEditor;
 class ResultsWindow;
 class HelpWindow;
 class RunController;
+class EditorPage;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -42,6 +44,7 @@ class MainWindow : public QMainWindow {
     void cancelRun();
     bool isRunning() const;
     bool isModified() const { return m_modified; }
+    QUndoStack* undoStack() const { return m_undo; }
     CaseEditor* editor() const { return m_editor; }
     ResultsWindow* results() const { return m_results; }
     QDockWidget* resultsDock() const { return m_resultsDock; }
@@ -77,6 +80,23 @@ class MainWindow : public QMainWindow {
     // menus built again from the current state, in the new language.
     void rebuildForLanguage();
     void connectEditor();
+    // The Study page of the open case (a new one for every case opened: nothing of another
+    // case's study stays on it).
+    void addStudyPage();
+    // Another case in the editor (New, Open, Import): every page, the undo history, the
+    // results, the exports and the run row start again from it. `fresh`: a new case, whose
+    // run range follows its line. False (with the reason said) while a run or a study goes.
+    bool showOtherCase(const SimulationCase& c, bool fresh);
+    // Undo: first the input typed on the pages that the case did not take, else the last edit.
+    void undoLastEdit();
+    // Undo / Redo on when there is something to undo / redo and no run goes.
+    void updateUndoActions();
+    // The results dock shows the results window when it holds a run of the open case, else a
+    // sentence saying there is none yet.
+    void showResultsOfThisCase(bool hasResult);
+    // The window is modified when the undo stack is not at its clean state or the case was
+    // never saved.
+    void updateModified();
     void buildMenus();
     void showOpenDialog();
     void showCatalogueTable(const QString& table);
@@ -119,6 +139,9 @@ class MainWindow : public QMainWindow {
     QAction *m_undoAction = nullptr, *m_redoAction = nullptr;
     QAction *m_reportAction = nullptr, *m_videoAction = nullptr;
     bool m_modified = false;
+    bool m_neverSaved = false;  // a new case, or one renamed by Save as and not yet saved
+    EditorPage* m_study = nullptr;
+    QLabel* m_noResults = nullptr;  // in the results dock while the open case has no result
     SimulationCase m_runCase;  // the inputs of the run going on (stored with its result)
     QString m_lastMessage;
     std::shared_ptr<const dynamics::SimulationResult>

@@ -75,6 +75,7 @@ void MainWindow::rebuildForLanguage() {
     m_editor->setReadOnly(isRunning());
 
     // The results: the same run, its date, the compared runs (ticked again) and the same page.
+    const bool showsRun = m_resultsDock->widget() == m_results;
     ResultsWindow* before = m_results;
     auto* results = new ResultsWindow;
     results->setObjectName("resultsWindow");
@@ -95,6 +96,7 @@ void MainWindow::rebuildForLanguage() {
     before->hide();
     before->deleteLater();
     m_resultsDock->setWindowTitle(tr("Results"));
+    showResultsOfThisCase(showsRun);  // or the sentence that there is none, in the new language
 
     // The menus and the tool bar (the undo stack and its state stay).
     for (QAction* a : menuBar()->actions())
@@ -111,8 +113,7 @@ void MainWindow::rebuildForLanguage() {
     buildMenus();
     restoreState(state);
     updateRecentMenu();
-    m_undoAction->setEnabled(!isRunning() && m_undo->canUndo());
-    m_redoAction->setEnabled(!isRunning() && m_undo->canRedo());
+    updateUndoActions();
 
     // The run row and the window title.
     labelRunRow();

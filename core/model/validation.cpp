@@ -39,6 +39,8 @@ constexpr double kMaxSpeedKmh = 600.0;          // km/h
 constexpr double kSupportTolerance = 0.01;      // m, an uplift point "at" a support
 constexpr double kDesignSpeedRatio = 0.7;       // of the wave speed: the usual design limit
 constexpr double kStepsPerCutoffPeriod = 20.0;  // time steps per period of the filter cut-off
+// The fit of the time step to the run that is said (relative change of the step).
+constexpr double kStepFitTolerance = 0.01;
 
 void checkWire(const CatenaryWire& w, const std::string& where, std::vector<std::string>& out) {
     if (!finite(w.tension) || w.tension <= 0.0 || w.tension >= kMaxTension)
@@ -418,7 +420,8 @@ std::vector<std::string> caseWarnings(const SimulationCase& c) {
         out.push_back("operation: speed " + kmh(v) + " is above " + num(kDesignSpeedRatio * 100.0) +
                       " % of the wave speed " + kmh(wave) + " of the contact wire of catenary " +
                       std::to_string(which + 1) +
-                      " (the usual design limit): expect large uplift and contact loss.");
+                      " (the usual design limit): expect large uplift and contact loss; lower the speed "
+                      "or raise the contact-wire tension.");
     for (std::size_t k = 0; k < c.catenaries.size(); ++k)
         for (std::size_t i = 0; i < c.catenaries[k].spans.size(); ++i)
             for (std::size_t j = 0; j < c.catenaries[k].spans[i].droppers.size(); ++j) {
@@ -428,7 +431,8 @@ std::vector<std::string> caseWarnings(const SimulationCase& c) {
                                   std::to_string(i + 1) + ", dropper " + std::to_string(j + 1) +
                                   ": both a designed height and a pre-sag are given; the "
                                   "height " +
-                                  num(*d.contactHeight) + " m is used.");
+                                  num(*d.contactHeight) +
+                                  " m is used; clear one of the two in the dropper table.");
             }
     const auto& e = c.evaluation;
     if (e.windowEnd > e.windowStart && c.operation.endX > c.operation.startX &&
@@ -438,7 +442,8 @@ std::vector<std::string> caseWarnings(const SimulationCase& c) {
                       num(std::max(e.windowStart, c.operation.startX)) + " to " +
                       num(std::min(e.windowEnd, c.operation.endX)) + " m of the window " +
                       num(e.windowStart) + " to " + num(e.windowEnd) +
-                      " m; the statistics cover that part.");
+                      " m; the statistics cover that part only: move the start or the end "
+                      "position so that it crosses the whole window.");
     // A trailing pantograph runs from start − offset to end − offset.
     for (std::size_t i = 1; i < c.train.size(); ++i) {
         const double a = c.operation.startX - c.train[i].offset;
@@ -447,43 +452,65 @@ std::vector<std::string> caseWarnings(const SimulationCase& c) {
             out.push_back("evaluation: pantograph " + std::to_string(i + 1) + " (" +
                           num(c.train[i].offset) + " m behind the first) never enters the window " +
                           num(e.windowStart) + " to " + num(e.windowEnd) + " m (it runs " + num(a) +
-                          " to " + num(b) + " m); it is not judged.");
+                          " to " + num(b) + " m); it is not judged: move the end position to " +
+                          num(e.windowEnd + c.train[i].offset) + " m or more.");
+    }
+    // A trailing pantograph that starts before the first support runs without a contact wire
+    // until it reaches the line (validation lets it: the leading one starts on the line).
+    if (!c.catenaries.empty()) {
+        const double lineStart = c.catenaries.front().startX;
+        for (std::size_t i = 1; i < c.train.size(); ++i) {
+            const double a = c.operation.startX - c.train[i].offset;
+            if (a < lineStart - 1e-9)
+                out.push_back("operation: pantograph " + std::to_string(i + 1) + " starts at " +
+                              num(a) + " m, " + num(lineStart - a) +
+                              " m before the line begins at " + num(lineStart) +
+                              " m, and runs without a contact wire until it reaches it; start "
+                              "the leading pantograph at " +
+                              num(lineStart + c.train[i].offset) + " m or later.");
+        }
     }
     const auto& s = c.solver;
+    // The step is fitted to a whole number of steps between the start and the end position;
+    // the rules below judge the step the run uses.
+    double step = s.timeStep;
+    if (s.timeStep > 0.0 && v > 0.0 && c.operation.endX > c.operation.startX &&
+        std::isfinite(s.timeStep)) {
+        const double duration = (c.operation.endX - c.operation.startX) / v;
+        const double n = duration / s.timeStep;
+        if (n < 1e12)
+            step = duration / std::max(1.0, std::round(n));
+        // A fit of a few steps in thousands changes nothing the results show; only a fit
+        // that changes the step by more than kStepFitTolerance is said.
+        if (std::abs(step - s.timeStep) > kStepFitTolerance * s.timeStep)
+            out.push_back("solver: the run of " + num(roundedTime(duration)) +
+                          " s is not a whole number of " + num(s.timeStep * 1e3) +
+                          " ms steps; the step used is " + num(step * 1e3) + " ms (" +
+                          num(std::round(std::abs(step / s.timeStep - 1.0) * 1000.0) / 10.0) +
+                          " % off), so that the run ends exactly at the end position: choose a "
+                          "step that divides the run, e.g. " +
+                          num(duration / std::ceil(duration / s.timeStep) * 1e3) + " ms.");
+    }
     // A step too coarse for what is evaluated (the run is stable, so nothing else says so):
     // - the filtered band: the average-acceleration scheme lengthens a period T by
     //   ≈ (ωΔt)²/12 = (π²/3)(Δt/T)²: 0.8 % at kStepsPerCutoffPeriod = 20 steps per period of the
     //   cut-off frequency, 3.3 % at 10;
     // - the mesh: a pantograph moving more than one element per step samples the contact wire's
     //   stiffness variation coarser than the mesh resolves it.
-    if (s.timeStep > 0.0 && std::isfinite(s.timeStep)) {
+    if (step > 0.0 && std::isfinite(step)) {
         const double fc = c.evaluation.filterCutoff;
-        if (fc > 0.0 && std::isfinite(fc) && s.timeStep * fc * kStepsPerCutoffPeriod > 1.0 + 1e-9)
-            out.push_back("solver: the time step " + num(s.timeStep * 1e3) +
-                          " ms gives fewer than " + num(kStepsPerCutoffPeriod) +
-                          " steps per period of the " + num(fc) +
+        if (fc > 0.0 && std::isfinite(fc) && step * fc * kStepsPerCutoffPeriod > 1.0 + 1e-9)
+            out.push_back("solver: the time step " + num(step * 1e3) + " ms gives fewer than " +
+                          num(kStepsPerCutoffPeriod) + " steps per period of the " + num(fc) +
                           " Hz cut-off, so the evaluated band is integrated with errors of "
                           "several per cent; use at most " +
                           num(1e3 / (kStepsPerCutoffPeriod * fc)) + " ms.");
         const double le = s.maxElementLength;
-        if (v > 0.0 && le > 0.0 && std::isfinite(v) && v * s.timeStep > le * (1.0 + 1e-9))
-            out.push_back("solver: the pantographs travel " + num(v * s.timeStep) +
+        if (v > 0.0 && le > 0.0 && std::isfinite(v) && v * step > le * (1.0 + 1e-9))
+            out.push_back("solver: the pantographs travel " + num(v * step) +
                           " m per time step, more than the element length " + num(le) +
                           " m, so the contact runs past elements between steps; use at most " +
                           num(le / v * 1e3) + " ms.");
-    }
-    // The step is fitted to a whole number of steps between the start and the end position.
-    if (s.timeStep > 0.0 && v > 0.0 && c.operation.endX > c.operation.startX &&
-        std::isfinite(s.timeStep)) {
-        const double duration = (c.operation.endX - c.operation.startX) / v;
-        const double n = duration / s.timeStep;
-        if (n < 1e12 && std::abs(n - std::round(n)) > 1e-6 * std::max(1.0, n)) {
-            const double used = duration / std::max(1.0, std::round(n));
-            out.push_back("solver: the run of " + num(roundedTime(duration)) +
-                          " s is not a whole number of " + num(s.timeStep * 1e3) +
-                          " ms steps; the step used is " + num(used * 1e3) +
-                          " ms, so that the run ends exactly at the end position.");
-        }
     }
     return out;
 }

@@ -177,7 +177,8 @@ TEST_CASE("physically meaningless input is refused naming the field and the limi
         REQUIRE(caseWarnings(c).size() == 1);
         CHECK(caseWarnings(c)[0] ==
               "evaluation: the leading pantograph crosses only 500 to 590 m "
-              "of the window 500 to 620 m; the statistics cover that part.");
+              "of the window 500 to 620 m; the statistics cover that part only: move the start or "
+              "the end position so that it crosses the whole window.");
     }
     SECTION("an uplift point that is not a support") {
         c.evaluation.upliftSupports = {240.0, 270.0};
@@ -236,7 +237,7 @@ TEST_CASE("warnings are a channel of their own", "[core][validation]") {
         CHECK(w[0] ==
               "operation: speed 320 km/h is above 70 % of the wave speed 438 km/h of the "
               "contact wire of catenary 1 (the usual design limit): expect large uplift "
-              "and contact loss.");
+              "and contact loss; lower the speed or raise the contact-wire tension.");
     }
     SECTION("a dropper with a height and a pre-sag") {
         c.catenaries[0].spans[5].droppers[2].contactHeight = 5.25;
@@ -245,16 +246,38 @@ TEST_CASE("warnings are a channel of their own", "[core][validation]") {
         REQUIRE(w.size() == 1);
         CHECK(w[0] ==
               "catenary 1, span 6, dropper 3: both a designed height and a pre-sag are "
-              "given; the height 5.25 m is used.");
+              "given; the height 5.25 m is used; clear one of the two in the dropper table.");
     }
-    SECTION("a time step that does not divide the run is said to be adjusted") {
-        c.solver.timeStep = 0.0007;
+    SECTION("a trailing pantograph that starts before the line says so and what to do") {
+        c.train.push_back(c.train.front());
+        c.train.back().offset = 200.0;  // starts at 10 − 200 = −190 m
+        c.operation.endX = 400.0;       // it crosses the window 240 to 360 m
         const auto w = caseWarnings(c);
         REQUIRE(w.size() == 1);
-        INFO(w[0]);
-        CHECK(w[0].rfind("solver: the run of 8.352 s is not a whole number of 0.7 ms steps; the "
-                         "step used is 0.700025 ms",
-                         0) == 0);
+        CHECK(w[0] ==
+              "operation: pantograph 2 starts at -190 m, 190 m before the line begins at 0 m, "
+              "and runs without a contact wire until it reaches it; start the leading "
+              "pantograph at 200 m or later.");
+    }
+    SECTION("a time step fitted to the run by a few steps in thousands is not a warning") {
+        c.solver.timeStep = 0.0007;  // 8.352 s of 0.7 ms: 0.700025 ms used, 0.004 % off
+        CHECK(caseWarnings(c).empty());
+    }
+    SECTION("a time step changed by more than 1 % to fit the run says so and what to do") {
+        // 0.5 m at 250 km/h: 7.2 ms; 2 ms steps → 4 steps of 1.8 ms (10 % off).
+        c.operation.endX = c.operation.startX + 0.5;
+        c.evaluation.windowStart = c.operation.startX;
+        c.evaluation.windowEnd = c.operation.endX;
+        c.evaluation.upliftSupports.clear();
+        c.solver.timeStep = 0.002;
+        const auto w = caseWarnings(c);
+        const auto it = std::find_if(w.begin(), w.end(), [](const std::string& m) {
+            return m.rfind("solver: the run of 0.0072 s is not a whole number of 2 ms steps; the "
+                           "step used is 1.8 ms (10 % off)",
+                           0) == 0;
+        });
+        REQUIRE(it != w.end());
+        CHECK(it->find("choose a step that divides the run, e.g. 1.8 ms.") != std::string::npos);
     }
     SECTION("a time step too coarse for the evaluated band and for the mesh") {
         // EN 50318 at 250 km/h (69.4 m/s), 0.25 m elements, 20 Hz: at most 2.5 ms for the band

@@ -1,15 +1,20 @@
 #include "ui/editor/case_editor.hpp"
 
 #include <QAbstractItemView>
+#include <QAbstractSpinBox>
 #include <QApplication>
+#include <QComboBox>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QTabBar>
+#include <QTableView>
 #include <QTabWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "db/case_json.hpp"
 #include "db/catalogue.hpp"
+#include "model/run_range.hpp"
 #include "model/support_refs.hpp"
 #include "model/validation.hpp"
 #include "ui/core_text.hpp"
@@ -59,6 +64,40 @@ CaseEditor::CaseEditor(QWidget* parent) : QWidget(parent) {
     qApp->installEventFilter(this);
 }
 
+namespace {
+
+// The spin or combo box `w` is, or is part of (its line edit), else null.
+QWidget* valueBox(QObject* watched) {
+    auto* w = qobject_cast<QWidget*>(watched);
+    for (int depth = 0; w && depth < 2; ++depth, w = w->parentWidget())
+        if (qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QComboBox*>(w))
+            return w;
+    return nullptr;
+}
+
+// The lines that differ where the statics or the run range look: support positions of every
+// catenary, and the pantographs' places in the train.
+bool lineOrTrainMoved(const SimulationCase& a, const SimulationCase& b) {
+    if (a.catenaries.size() != b.catenaries.size() || a.train.size() != b.train.size())
+        return true;
+    for (std::size_t k = 0; k < a.catenaries.size(); ++k)
+        if (a.catenaries[k].supportPositions() != b.catenaries[k].supportPositions())
+            return true;
+    for (std::size_t i = 0; i < a.train.size(); ++i)
+        if (a.train[i].offset != b.train[i].offset)
+            return true;
+    return false;
+}
+
+bool runRangeEdited(const SimulationCase& a, const SimulationCase& b) {
+    return a.operation.startX != b.operation.startX || a.operation.endX != b.operation.endX ||
+           a.evaluation.windowStart != b.evaluation.windowStart ||
+           a.evaluation.windowEnd != b.evaluation.windowEnd ||
+           a.evaluation.upliftSupports != b.evaluation.upliftSupports;
+}
+
+}  // namespace
+
 bool CaseEditor::eventFilter(QObject* watched, QEvent* event) {
     if (event->type() == QEvent::ShortcutOverride) {
         auto* w = qobject_cast<QWidget*>(watched);
@@ -69,6 +108,35 @@ bool CaseEditor::eventFilter(QObject* watched, QEvent* event) {
         // Left unaccepted, the event lets the shortcut of the window's Undo / Redo action fire.
         if (undoKey && w && isAncestorOf(w))
             return true;
+    }
+    const QEvent::Type type = event->type();
+    if (type != QEvent::Polish && type != QEvent::Wheel && type != QEvent::KeyPress)
+        return QWidget::eventFilter(watched, event);
+    QWidget* box = valueBox(watched);
+    if (!box || !isAncestorOf(box))
+        return QWidget::eventFilter(watched, event);
+    if (type == QEvent::Polish) {
+        box->setFocusPolicy(Qt::StrongFocus);  // not WheelFocus: the wheel does not take it
+    } else if (type == QEvent::Wheel) {
+        const QWidget* focus = QApplication::focusWidget();
+        if (focus != box && !box->isAncestorOf(focus)) {
+            event->ignore();  // goes on to the page (the scroll area scrolls)
+            return true;
+        }
+    } else {
+        const auto* key = static_cast<QKeyEvent*>(event);
+        const bool chord = key->modifiers() & (Qt::ControlModifier | Qt::AltModifier);
+        const int k = key->key();
+        if (chord && (k == Qt::Key_PageUp || k == Qt::Key_PageDown || k == Qt::Key_Up ||
+                      k == Qt::Key_Down)) {
+            // Aimed at the pages, not at the value: Ctrl+PgUp / Ctrl+PgDn turn the page.
+            if ((key->modifiers() & Qt::ControlModifier) &&
+                (k == Qt::Key_PageUp || k == Qt::Key_PageDown) && m_tabs->count() > 0) {
+                const int step = k == Qt::Key_PageDown ? 1 : m_tabs->count() - 1;
+                m_tabs->setCurrentIndex((m_tabs->currentIndex() + step) % m_tabs->count());
+            }
+            return true;
+        }
     }
     return QWidget::eventFilter(watched, event);
 }
@@ -82,6 +150,17 @@ int CaseEditor::addPage(EditorPage* page, const QString& title) {
     page->load(m_case);
     m_loading = false;
     return m_tabs->addTab(page, title);
+}
+
+void CaseEditor::removePage(EditorPage* page) {
+    const auto it = std::find(m_pages.begin(), m_pages.end(), page);
+    if (it == m_pages.end())
+        return;
+    m_pages.erase(it);
+    disconnect(page, nullptr, this, nullptr);
+    m_tabs->removeTab(m_tabs->indexOf(page));
+    page->hide();
+    page->deleteLater();
 }
 
 void CaseEditor::setCatalogue(db::Catalogue* catalogue) {
@@ -165,6 +244,31 @@ void CaseEditor::setCase(const SimulationCase& c) {
     revalidate();
 }
 
+void CaseEditor::replaceCase(const SimulationCase& c, bool fitsRunToLine) {
+    // A cell editor open on a table is closed without writing its text into the new case.
+    for (QTableView* view : findChildren<QTableView*>())
+        view->reset();
+    if (QWidget* focus = QApplication::focusWidget(); focus && isAncestorOf(focus))
+        focus->clearFocus();
+    m_fitRunToLine = fitsRunToLine;
+    SimulationCase fitted = c;
+    if (fitsRunToLine)
+        fitRunToLine(fitted);
+    setCase(fitted);
+    m_tabs->setCurrentIndex(0);
+}
+
+QStringList CaseEditor::pendingInput() const {
+    QStringList input;
+    for (const EditorPage* page : m_pages)
+        input << page->inputProblems();
+    return input;
+}
+
+void CaseEditor::discardPendingInput() {
+    setCase(m_case);
+}
+
 void CaseEditor::commit(const EditorPage::Change& change) {
     if (m_loading)
         return;
@@ -172,7 +276,12 @@ void CaseEditor::commit(const EditorPage::Change& change) {
         return;
     const SimulationCase before = m_case;
     change(m_case);
+    // A new case's run range follows its line until the run range itself is edited.
+    if (m_fitRunToLine && runRangeEdited(before, m_case))
+        m_fitRunToLine = false;
     keepUpliftPointsOnTheirSupports(before, m_case);
+    if (m_fitRunToLine && lineOrTrainMoved(before, m_case))
+        fitRunToLine(m_case);
     ownEditedComponents(before);
     for (EditorPage* p : m_pages)
         p->caseEdited(m_case);

@@ -40,6 +40,17 @@ class CaseEditor : public QWidget {
   public:
     explicit CaseEditor(QWidget* parent = nullptr);
     void setCase(const SimulationCase& c);
+    // Another case (New, Open, Import): every page shows it and nothing of the one before —
+    // typed text not taken, a table cell being edited (closed without writing it), the page
+    // is the first one. `fitsRunToLine`: a new case, whose run range, evaluation window and
+    // uplift supports follow its line (core/model/run_range.hpp) until they are edited.
+    void replaceCase(const SimulationCase& c, bool fitsRunToLine = false);
+    bool fitsRunToLine() const { return m_fitRunToLine; }
+    // Input typed on the pages that the case does not hold (text in a number cell), one
+    // sentence each; discardPendingInput() shows the case's values again (an Undo of that
+    // typing: the case itself does not change).
+    QStringList pendingInput() const;
+    void discardPendingInput();
     const SimulationCase& currentCase() const { return m_case; }
     // Problems of the current case (empty when it can be run).
     QStringList problems() const;
@@ -53,6 +64,8 @@ class CaseEditor : public QWidget {
     // Adds a page as a tab (the editor takes ownership); it is loaded with the current case
     // and its changes go through the undo stack like every other edit. Returns the tab index.
     int addPage(EditorPage* page, const QString& title);
+    // Takes a page added with addPage() out of the tabs and deletes it (later).
+    void removePage(EditorPage* page);
     // The catalogue the pages pick wire, dropper types and pantographs from, and that decides
     // when an edit makes the case's own copy of a line or pantograph (observed, may be null).
     void setCatalogue(db::Catalogue* catalogue);
@@ -75,7 +88,9 @@ class CaseEditor : public QWidget {
 
   protected:
     // Ctrl+Z / Ctrl+Y reach the window's undo stack also while a spin box or a table cell of
-    // the editor has the focus (their own line edits would otherwise take them).
+    // the editor has the focus (their own line edits would otherwise take them). Spin and
+    // combo boxes take the mouse wheel only when they have the focus (else the page scrolls),
+    // and never a key with Ctrl or Alt: Ctrl+PgUp / Ctrl+PgDn go to the previous / next page.
     bool eventFilter(QObject* watched, QEvent* event) override;
 
   private:
@@ -87,6 +102,7 @@ class CaseEditor : public QWidget {
 
     SimulationCase m_case;
     bool m_loading = false;
+    bool m_fitRunToLine = false;
     bool m_readOnly = false;
     db::Catalogue* m_catalogue = nullptr;
     QTabWidget* m_tabs = nullptr;

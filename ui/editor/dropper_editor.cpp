@@ -58,7 +58,7 @@ DropperEditor::DropperEditor(QWidget* parent) : QWidget(parent) {
     v->addLayout(rows);
 
     auto* gen = new QHBoxLayout;
-    m_count = new QSpinBox;
+    m_count = new IntSpin;
     m_count->setObjectName("generatorCount");
     m_count->setRange(1, 200);
     m_count->setValue(9);

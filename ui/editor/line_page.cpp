@@ -107,7 +107,7 @@ LinePage::LinePage(QWidget* parent) : EditorPage(parent) {
                           tr("Deletes the selected spans (Ctrl+Delete); one span stays."));
     auto* repeat = button(tr("Repeat"), "repeatSpans",
                           tr("Repeats the selected spans the given number of times after them."));
-    auto* times = new QSpinBox;
+    auto* times = new IntSpin;
     times->setObjectName("repeatCount");
     times->setRange(1, 500);
     times->setValue(1);

@@ -9,7 +9,7 @@ namespace catenaria::ui {
 
 OperationPage::OperationPage(QWidget* parent) : EditorPage(parent) {
     auto* f = new QFormLayout(this);
-    m_speed = makeSpin(-1000, 1000, 1, " km/h", "speed",
+    m_speed = makeSpin(0, 600, 1, " km/h", "speed",
                        tr("Train speed, km/h (EN 50318 reference cases: 250 and 300 km/h)."));
     m_start = makeSpin(-10000, 100000, 2, " m", "startPosition",
                        tr("Where the leading pantograph starts, m along the track."));

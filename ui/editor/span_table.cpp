@@ -8,12 +8,18 @@
 #include <QLocale>
 #include <QMenu>
 #include <QRegularExpression>
+#include <algorithm>
 #include <set>
 
 #include "ui/core_text.hpp"
 #include "ui/editor/editor_widgets.hpp"
 
 namespace catenaria::ui {
+
+bool presagPerDropper(const Span& s) {
+    return std::any_of(s.droppers.begin(), s.droppers.end(),
+                       [](const Dropper& d) { return d.presag.has_value(); });
+}
 
 bool parseNumber(const QString& text, double* value) {
     QString t = text.trimmed();
@@ -37,7 +43,9 @@ SpanTable::SpanTable(QWidget* parent) : QTableWidget(0, ColumnCount, parent) {
         tr("Span length, m (EN 50318: 60 m)."),
         tr("Designed contact-wire height at the span's start support, m (about 5.3 m)."),
         tr("Encumbrance: messenger above contact wire at the start support, m (1.0–1.8 m)."),
-        tr("Contact-wire pre-sag at mid-span, m (0 to 1/1000 of the span; + = lower)."),
+        tr("Contact-wire pre-sag at mid-span, m (0 to 1/1000 of the span; + = lower); \"per "
+           "dropper\" when the dropper table below gives it dropper by dropper (a number typed "
+           "here replaces those)."),
         tr("Dropper positions from the span's start, m, comma-separated; the dropper table "
            "below edits them one by one with their types and designed heights."),
         tr("Steady arm mass on the contact wire at the start support, kg (0 = none)."),
@@ -75,7 +83,8 @@ QString SpanTable::cellText(const Span& s, int col) const {
         case Encumbrance:
             return QString::number(s.start.encumbrance);
         case Presag:
-            return QString::number(s.presag);
+            // Pre-sag given dropper by dropper (the dropper table below): not a mid-span value.
+            return presagPerDropper(s) ? tr("per dropper") : QString::number(s.presag);
         case DropperPositions: {
             std::vector<double> pos;
             for (const auto& d : s.droppers)
@@ -155,7 +164,15 @@ bool SpanTable::applyCell(Span& s, int col, const QString& text, QString* proble
         case Encumbrance:
             return number(&s.start.encumbrance);
         case Presag:
-            return number(&s.presag);
+            if (presagPerDropper(s) && (t.compare(tr("per dropper"), Qt::CaseInsensitive) == 0 ||
+                                        t.compare("per dropper", Qt::CaseInsensitive) == 0))
+                return true;  // as it is
+            if (!number(&s.presag))
+                return false;
+            // A mid-span pre-sag typed over "per dropper" replaces the droppers' own.
+            for (Dropper& d : s.droppers)
+                d.presag.reset();
+            return true;
         case ArmMass:
             return t.isEmpty() ? (s.start.steadyArm.mass = 0.0, true)
                                : number(&s.start.steadyArm.mass);

@@ -80,4 +80,8 @@ class SpanTable : public QTableWidget {
 // spaces; anything else is not a number (returns false, never a silent 0 or −1).
 bool parseNumber(const QString& text, double* value);
 
+// True when the span's pre-sag is given dropper by dropper (the span table shows "per
+// dropper" instead of its mid-span value).
+bool presagPerDropper(const Span& s);
+
 }  // namespace catenaria::ui

@@ -17,7 +17,9 @@
 #include <exception>
 #include <stdexcept>
 
+#include "db/case_json.hpp"
 #include "statics/line_statics.hpp"
+#include "ui/editor/editor_widgets.hpp"
 #include "ui/error_text.hpp"
 
 namespace catenaria::ui {
@@ -68,6 +70,18 @@ StaticsReport computeStatics(const SimulationCase& c, int span) {
     return out;
 }
 
+bool sameStaticsInputs(const SimulationCase& a, const SimulationCase& b, bool wholeCase) {
+    if (wholeCase)
+        return db::caseToJson(a) == db::caseToJson(b);
+    if (a.catenaries.size() != b.catenaries.size() ||
+        a.solver.maxElementLength != b.solver.maxElementLength)
+        return false;
+    for (std::size_t k = 0; k < a.catenaries.size(); ++k)
+        if (db::catenaryToJson(a.catenaries[k]) != db::catenaryToJson(b.catenaries[k]))
+            return false;
+    return true;
+}
+
 namespace {
 
 QCustomPlot* makePlot(const char* name, const QString& yLabel) {
@@ -104,7 +118,7 @@ StaticsPage::StaticsPage(QWidget* parent) : EditorPage(parent) {
            "second for a 10-span line."));
     controls->addWidget(m_compute);
     controls->addWidget(new QLabel(tr("Elasticity along span")));
-    m_span = new QSpinBox;
+    m_span = new IntSpin;
     m_span->setObjectName("staticsSpan");
     m_span->setRange(1, 1);
     m_span->setToolTip(
@@ -172,12 +186,23 @@ void StaticsPage::setCase(const SimulationCase& c) {
     m_span->setRange(1, spans);
     if (first)
         m_span->setValue((spans - 1) / 2 + 1);  // a central span, as the command line does
-    if (!m_report.droppers.empty() || !m_report.error.isEmpty()) {
-        m_stale = true;
+    if (m_report.droppers.empty() && m_report.error.isEmpty())
+        return;  // nothing computed yet
+    // Stale only when what the statics use changed (the line, the mesh; the whole case when
+    // they failed, as validation looks at all of it), not on a reload of the same case (after
+    // a run, an Open of the same case, a language switch).
+    const bool stale = !sameStaticsInputs(m_computed, c, !m_report.error.isEmpty());
+    if (stale == m_stale)
+        return;
+    m_stale = stale;
+    if (stale) {
         m_summary->setText(
-            tr("The case has changed since these statics were computed: press "
-               "Compute statics again."));
+            tr("The line or the element length has changed since these statics were computed: "
+               "press Compute statics again."));
         m_summary->setStyleSheet("color: #8a5a00;");
+    } else {
+        m_summary->setText(m_computedSummary);
+        m_summary->setStyleSheet(m_computedStyle);
     }
 }
 
@@ -191,6 +216,7 @@ void StaticsPage::compute() {
     m_compute->setEnabled(false);
     m_summary->setText(tr("Computing the statics…"));
     m_summary->setStyleSheet(QString());
+    m_computed = m_case;
     m_watcher.setFuture(
         QtConcurrent::run(computeStatics, SimulationCase(m_case), m_span->value() - 1));
 }
@@ -206,6 +232,8 @@ void StaticsPage::display(const StaticsReport& r) {
         m_table->setRowCount(0);
         m_summary->setText(tr("The statics cannot be computed: %1").arg(r.error));
         m_summary->setStyleSheet("color: #b00020;");
+        m_computedSummary = m_summary->text();
+        m_computedStyle = m_summary->styleSheet();
         return;
     }
     const auto& e = r.elasticity;
@@ -227,6 +255,8 @@ void StaticsPage::display(const StaticsReport& r) {
             .arg(e.max * 1e3, 0, 'f', 3)
             .arg(e.nonuniformity() * 100.0, 0, 'f', 1));
     m_summary->setStyleSheet(QString());
+    m_computedSummary = m_summary->text();
+    m_computedStyle = QString();
 
     m_table->setRowCount(static_cast<int>(r.droppers.size()));
     for (int i = 0; i < m_table->rowCount(); ++i) {

@@ -9,7 +9,7 @@
 //
 // Computed on request (the Compute button) in a worker thread (QtConcurrent + QFutureWatcher)
 // from a copy of the case taken on the GUI thread; the page shows the case it computed, and
-// says so when the case has changed since. Errors of the case (validation, a dropper that
+// says so when the line or the mesh (what the statics use) has changed since. Errors of the case (validation, a dropper that
 // would be in compression) come back as one sentence naming where.
 //
 // Object names for tests: "computeStatics" (button), "staticsSpan" (spin box, 1-based span of
@@ -62,6 +62,10 @@ struct StaticsReport {
 // catenary 1; out of range → error.
 StaticsReport computeStatics(const SimulationCase& c, int span);
 
+// True when the statics of `a` and `b` are the same: the same catenaries and element length
+// (`wholeCase`: the same case, for statics that failed on validation of any part).
+bool sameStaticsInputs(const SimulationCase& a, const SimulationCase& b, bool wholeCase);
+
 // A read-only page: it never edits the case. The host calls load() on every change of the
 // case (CaseEditor connects its edited() signal), so the page computes what the editor holds.
 class StaticsPage : public EditorPage {
@@ -83,6 +87,8 @@ class StaticsPage : public EditorPage {
   private:
     void display(const StaticsReport& r);
     SimulationCase m_case;
+    SimulationCase m_computed;  // the case the shown statics were computed from
+    QString m_computedSummary, m_computedStyle;  // their summary, restored when not stale
     bool m_stale = false;
     StaticsReport m_report;
     QFutureWatcher<StaticsReport> m_watcher;

@@ -93,7 +93,7 @@ void addCatenary(ReportLayout& layout, const Catenary& cat, const QString& numbe
                                   sp ? n(sp->length, 2) : QString(),
                                   n(sup.contactHeight, 3),
                                   n(sup.encumbrance, 3),
-                                  sp ? n(sp->presag * 1e3, 0) : QString(),
+                                  !sp ? QString() : std::any_of(sp->droppers.begin(), sp->droppers.end(), [](const Dropper& d) { return d.presag.has_value(); }) ? QObject::tr("per dropper") : n(sp->presag * 1e3, 0),
                                   sp ? QString::number(sp->droppers.size()) : QString(),
                                   steadyArm(sup.steadyArm),
                                   messengerSupport(sup.messengerSupport)};
