@@ -30,7 +30,9 @@ if(NOT CATENARIA_CORE_ONLY)
   file(GLOB_RECURSE UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
   add_executable(ui_tests ${UI_TESTS})
   target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(ui_tests PRIVATE catenaria_ui Catch2::Catch2WithMain)
+  # QtTest (part of qt6-base-dev): key clicks that fire shortcuts, waiting for the window.
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  target_link_libraries(ui_tests PRIVATE catenaria_ui Qt6::Test Catch2::Catch2WithMain)
   target_compile_definitions(ui_tests PRIVATE
     CATENARIA_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots"
     CATENARIA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

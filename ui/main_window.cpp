@@ -47,9 +47,9 @@
 #include "db/result_export.hpp"
 #include "model/reference_cases.hpp"
 #include "ui/catalogue_report_pdf.hpp"
+#include "ui/core_text.hpp"
 #include "ui/editor/case_edit_command.hpp"
 #include "ui/editor/case_editor.hpp"
-#include "ui/core_text.hpp"
 #include "ui/export/export_file_name.hpp"
 #include "ui/export/report_pdf.hpp"
 #include "ui/export/title_block_dialog.hpp"
@@ -531,7 +531,8 @@ void MainWindow::newCase() {
     c.description.clear();
     c.provenance.clear();
     if (showOtherCase(c, /*fresh=*/true))
-        say(tr("New case: its run range, evaluation window and uplift supports follow its line "
+        say(
+            tr("New case: its run range, evaluation window and uplift supports follow its line "
                "until you set them."));
 }
 

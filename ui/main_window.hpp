@@ -142,7 +142,7 @@ class MainWindow : public QMainWindow {
     bool m_neverSaved = false;  // a new case, or one renamed by Save as and not yet saved
     EditorPage* m_study = nullptr;
     QLabel* m_noResults = nullptr;  // in the results dock while the open case has no result
-    SimulationCase m_runCase;  // the inputs of the run going on (stored with its result)
+    SimulationCase m_runCase;       // the inputs of the run going on (stored with its result)
     QString m_lastMessage;
     std::shared_ptr<const dynamics::SimulationResult>
         m_lastResult;  // the newest result: exports, overlaid on the next run of its case

@@ -417,11 +417,12 @@ std::vector<std::string> caseWarnings(const SimulationCase& c) {
     const auto [wave, which] = slowestContactWave(c);
     const double v = c.operation.speed;
     if (std::isfinite(wave) && v > kDesignSpeedRatio * wave && v < wave)
-        out.push_back("operation: speed " + kmh(v) + " is above " + num(kDesignSpeedRatio * 100.0) +
-                      " % of the wave speed " + kmh(wave) + " of the contact wire of catenary " +
-                      std::to_string(which + 1) +
-                      " (the usual design limit): expect large uplift and contact loss; lower the speed "
-                      "or raise the contact-wire tension.");
+        out.push_back(
+            "operation: speed " + kmh(v) + " is above " + num(kDesignSpeedRatio * 100.0) +
+            " % of the wave speed " + kmh(wave) + " of the contact wire of catenary " +
+            std::to_string(which + 1) +
+            " (the usual design limit): expect large uplift and contact loss; lower the speed "
+            "or raise the contact-wire tension.");
     for (std::size_t k = 0; k < c.catenaries.size(); ++k)
         for (std::size_t i = 0; i < c.catenaries[k].spans.size(); ++i)
             for (std::size_t j = 0; j < c.catenaries[k].spans[i].droppers.size(); ++j) {

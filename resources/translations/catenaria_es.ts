@@ -882,8 +882,8 @@
         <translation>%1: el intervalo de trabajo debe cumplir alpha_max &gt; alpha_min.</translation>
     </message>
     <message>
-        <source>catenary %1, span %2, dropper %3: both a designed height and a pre-sag are given; the height %4 m is used.</source>
-        <translation>catenaria %1, vano %2, péndola %3: se dan a la vez una altura de proyecto y una flecha previa; se usa la altura %4 m.</translation>
+        <source>catenary %1, span %2, dropper %3: both a designed height and a pre-sag are given; the height %4 m is used; clear one of the two in the dropper table.</source>
+        <translation>catenaria %1, vano %2, péndola %3: se dan a la vez una altura de proyecto y una flecha previa; se usa la altura %4 m; borre una de las dos en la tabla de péndolas.</translation>
     </message>
     <message>
         <source>catenary 1, support %1: the contact wire is %2 m high outside the overlap, away from the working height %3 m.</source>
@@ -918,12 +918,12 @@
         <translation>evaluación: la frecuencia de corte del filtro debe ser positiva (es %1 Hz).</translation>
     </message>
     <message>
-        <source>evaluation: pantograph %1 (%2 m behind the first) never enters the window %3 to %4 m (it runs %5 to %6 m); it is not judged.</source>
-        <translation>evaluación: el pantógrafo %1 (%2 m detrás del primero) nunca entra en la ventana de %3 a %4 m (recorre de %5 a %6 m); no se evalúa.</translation>
+        <source>evaluation: pantograph %1 (%2 m behind the first) never enters the window %3 to %4 m (it runs %5 to %6 m); it is not judged: move the end position to %7 m or more.</source>
+        <translation>evaluación: el pantógrafo %1 (%2 m detrás del primero) nunca entra en la ventana de %3 a %4 m (recorre de %5 a %6 m); no se evalúa: lleve la posición final a %7 m o más.</translation>
     </message>
     <message>
-        <source>evaluation: the leading pantograph crosses only %1 to %2 m of the window %3 to %4 m; the statistics cover that part.</source>
-        <translation>evaluación: el pantógrafo delantero solo recorre de %1 a %2 m de la ventana de %3 a %4 m; las estadísticas cubren esa parte.</translation>
+        <source>evaluation: the leading pantograph crosses only %1 to %2 m of the window %3 to %4 m; the statistics cover that part only: move the start or the end position so that it crosses the whole window.</source>
+        <translation>evaluación: el pantógrafo delantero solo recorre de %1 a %2 m de la ventana de %3 a %4 m; las estadísticas cubren solo esa parte: mueva la posición inicial o la final para que recorra toda la ventana.</translation>
     </message>
     <message>
         <source>evaluation: the leading pantograph never enters the window %1 to %2 m on its way from %3 to %4 m (operation start and end).</source>
@@ -990,8 +990,12 @@
         <translation>explotación: la posición final debe quedar después de la inicial (es de %1 a %2 m).</translation>
     </message>
     <message>
-        <source>operation: speed %1 is above %2 % of the wave speed %3 of the contact wire of catenary %4 (the usual design limit): expect large uplift and contact loss.</source>
-        <translation>explotación: la velocidad %1 supera el %2 % de la velocidad de onda %3 del hilo de contacto de la catenaria %4 (el límite habitual de proyecto): espere grandes elevaciones y pérdidas de contacto.</translation>
+        <source>operation: pantograph %1 starts at %2 m, %3 m before the line begins at %4 m, and runs without a contact wire until it reaches it; start the leading pantograph at %5 m or later.</source>
+        <translation>explotación: el pantógrafo %1 empieza en %2 m, %3 m antes de que empiece la línea en %4 m, y recorre ese tramo sin hilo de contacto hasta alcanzarla; haga empezar el pantógrafo delantero en %5 m o más adelante.</translation>
+    </message>
+    <message>
+        <source>operation: speed %1 is above %2 % of the wave speed %3 of the contact wire of catenary %4 (the usual design limit): expect large uplift and contact loss; lower the speed or raise the contact-wire tension.</source>
+        <translation>explotación: la velocidad %1 supera el %2 % de la velocidad de onda %3 del hilo de contacto de la catenaria %4 (el límite habitual de proyecto): espere grandes elevaciones y pérdidas de contacto; reduzca la velocidad o aumente la tensión del hilo de contacto.</translation>
     </message>
     <message>
         <source>operation: speed %1 is at or above the wave speed √(T/ρ) = %2 of the contact wire of catenary %3; raise its tension or lower the speed.</source>
@@ -1110,8 +1114,8 @@
         <translation>cálculo: los pantógrafos recorren %1 m por paso de tiempo, más que la longitud de elemento de %2 m, así que el contacto salta elementos entre pasos; use como mucho %3 ms.</translation>
     </message>
     <message>
-        <source>solver: the run of %1 s is not a whole number of %2 ms steps; the step used is %3 ms, so that the run ends exactly at the end position.</source>
-        <translation>cálculo: la duración de %1 s no es un número entero de pasos de %2 ms; se usa un paso de %3 ms, para que el cálculo termine justo en la posición final.</translation>
+        <source>solver: the run of %1 s is not a whole number of %2 ms steps; the step used is %3 ms (%4 % off), so that the run ends exactly at the end position: choose a step that divides the run, e.g. %5 ms.</source>
+        <translation>cálculo: la duración de %1 s no es un número entero de pasos de %2 ms; se usa un paso de %3 ms (un %4 % distinto), para que el cálculo termine justo en la posición final: elija un paso que divida la duración, p. ej. %5 ms.</translation>
     </message>
     <message>
         <source>solver: the time step %1 ms gives fewer than %2 steps per period of the %3 Hz cut-off, so the evaluated band is integrated with errors of several per cent; use at most %4 ms.</source>
@@ -1727,6 +1731,22 @@ previa [mm]</translation>
         <translation>Estudio</translation>
     </message>
     <message>
+        <source>Undone: %1 The field shows the case&apos;s value again.</source>
+        <translation>Deshecho: %1 El campo vuelve a mostrar el valor del caso.</translation>
+    </message>
+    <message>
+        <source>No result of %1 yet: Run (F5) computes it.</source>
+        <translation>Aún no hay resultados de %1: Calcular (F5) los calcula.</translation>
+    </message>
+    <message>
+        <source>A run is going on: cancel it or wait for it to end before opening another case.</source>
+        <translation>Hay un cálculo en curso: cancélelo o espere a que termine antes de abrir otro caso.</translation>
+    </message>
+    <message>
+        <source>A study is going on: cancel it on the Study page or wait for it to end before opening another case.</source>
+        <translation>Hay un estudio en curso: cancélelo en la página Estudio o espere a que termine antes de abrir otro caso.</translation>
+    </message>
+    <message>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
@@ -1897,6 +1917,14 @@ previa [mm]</translation>
     <message>
         <source> (variant)</source>
         <translation> (variante)</translation>
+    </message>
+    <message>
+        <source>new case</source>
+        <translation>caso nuevo</translation>
+    </message>
+    <message>
+        <source>New case: its run range, evaluation window and uplift supports follow its line until you set them.</source>
+        <translation>Caso nuevo: su recorrido, su ventana de evaluación y sus apoyos de medida de la elevación siguen a su línea hasta que usted los fije.</translation>
     </message>
     <message>
         <source>Cannot run: %1</source>
@@ -2650,6 +2678,10 @@ sus resultados aparecerán aquí.</translation>
         <translation>medida, 0–%1 Hz</translation>
     </message>
     <message>
+        <source>%1: %2%5 is outside the range of this field, %3 to %4%5; it keeps %6%5.</source>
+        <translation>%1: %2%5 está fuera del intervalo de este campo, de %3 a %4%5; conserva %6%5.</translation>
+    </message>
+    <message>
         <source>Save the line</source>
         <translation>Guardar la línea</translation>
     </message>
@@ -2872,6 +2904,10 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>%1 (%2; %3 kg/m; clamps %4 kg on the contact wire, %5 kg on the messenger)</source>
         <translation>%1 (%2; %3 kg/m; grapas de %4 kg en el hilo de contacto y de %5 kg en el sustentador)</translation>
+    </message>
+    <message>
+        <source>per dropper</source>
+        <translation>por péndola</translation>
     </message>
     <message>
         <source>%1 Catenary: %2</source>
@@ -3388,10 +3424,6 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>unknown</source>
         <translation>desconocido</translation>
-    </message>
-    <message>
-        <source>edit</source>
-        <translation>edición</translation>
     </message>
     <message>
         <source>mean contact force Fm [N]</source>
@@ -4663,8 +4695,8 @@ rigidez [N/m]</translation>
         <translation>Altura de catenaria: sustentador sobre el hilo de contacto en el apoyo inicial, m (1,0–1,8 m).</translation>
     </message>
     <message>
-        <source>Contact-wire pre-sag at mid-span, m (0 to 1/1000 of the span; + = lower).</source>
-        <translation>Flecha previa del hilo de contacto en el centro del vano, m (de 0 a 1/1000 del vano; + = más bajo).</translation>
+        <source>Contact-wire pre-sag at mid-span, m (0 to 1/1000 of the span; + = lower); &quot;per dropper&quot; when the dropper table below gives it dropper by dropper (a number typed here replaces those).</source>
+        <translation>Flecha previa del hilo de contacto en el centro del vano, m (de 0 a 1/1000 del vano; + = más bajo); «por péndola» cuando la tabla de péndolas de abajo la da péndola a péndola (un número escrito aquí las sustituye).</translation>
     </message>
     <message>
         <source>Dropper positions from the span&apos;s start, m, comma-separated; the dropper table below edits them one by one with their types and designed heights.</source>
@@ -4685,6 +4717,10 @@ rigidez [N/m]</translation>
     <message>
         <source>One row per span. Right-click for add, insert, duplicate, repeat, delete; Ctrl+C / Ctrl+V copy and paste cells, also from a spreadsheet.</source>
         <translation>Una fila por vano. Clic derecho para añadir, insertar, duplicar, repetir, borrar; Ctrl+C / Ctrl+V copian y pegan celdas, también desde una hoja de cálculo.</translation>
+    </message>
+    <message>
+        <source>per dropper</source>
+        <translation>por péndola</translation>
     </message>
     <message>
         <source>fixed</source>
@@ -4810,8 +4846,8 @@ rigidez [N/m]</translation>
         <translation>elasticidad [mm/N]</translation>
     </message>
     <message>
-        <source>The case has changed since these statics were computed: press Compute statics again.</source>
-        <translation>El caso ha cambiado desde que se calculó esta estática: pulse de nuevo Calcular la estática.</translation>
+        <source>The line or the element length has changed since these statics were computed: press Compute statics again.</source>
+        <translation>La línea o la longitud de elemento han cambiado desde que se calculó esta estática: pulse de nuevo Calcular la estática.</translation>
     </message>
     <message>
         <source>Computing the statics…</source>

@@ -272,9 +272,10 @@ TEST_CASE("warnings are a channel of their own", "[core][validation]") {
         c.solver.timeStep = 0.002;
         const auto w = caseWarnings(c);
         const auto it = std::find_if(w.begin(), w.end(), [](const std::string& m) {
-            return m.rfind("solver: the run of 0.0072 s is not a whole number of 2 ms steps; the "
-                           "step used is 1.8 ms (10 % off)",
-                           0) == 0;
+            return m.rfind(
+                       "solver: the run of 0.0072 s is not a whole number of 2 ms steps; the "
+                       "step used is 1.8 ms (10 % off)",
+                       0) == 0;
         });
         REQUIRE(it != w.end());
         CHECK(it->find("choose a step that divides the run, e.g. 1.8 ms.") != std::string::npos);

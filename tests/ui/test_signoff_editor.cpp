@@ -21,9 +21,9 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
-#include <QSignalSpy>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -149,7 +149,7 @@ TEST_CASE("nothing changes by itself: one undo step per edit, clean state, wheel
     REQUIRE(wire->count() > 1);
     wire->setFocus();
     const QString wireBefore = wire->currentText();
-    QTest::keyClick(wire, Qt::Key_Down);
+    QTest::keyClick(wire, wire->currentIndex() + 1 < wire->count() ? Qt::Key_Down : Qt::Key_Up);
     QApplication::processEvents();
     const std::string wireName = w.editor()->currentCase().catenaries[0].contactWire.type.name;
     REQUIRE(wireName != opened.catenaries[0].contactWire.type.name);
@@ -215,7 +215,7 @@ TEST_CASE("nothing changes by itself: one undo step per edit, clean state, wheel
     const double stepBefore = w.editor()->currentCase().solver.timeStep;
     const int undoSteps = w.undoStack()->count();
     for (int i = 0; i < 8; ++i)
-        wheel(step->findChild<QLineEdit*>());
+        wheel(step);
     CHECK(w.editor()->currentCase().solver.timeStep == stepBefore);
     CHECK(step->value() == Approx(stepBefore * 1e3));
     CHECK(w.undoStack()->count() == undoSteps);
@@ -246,7 +246,8 @@ TEST_CASE("nothing changes by itself: one undo step per edit, clean state, wheel
     CHECK(w.editor()->currentCase().evaluation.windowEnd == 465.0);
     CHECK(windowEnd->value() == 465.0);
     CHECK(w.editor()->tabs()->currentIndex() == page + 1);
-    QTest::keyClick(QApplication::focusWidget(), Qt::Key_PageUp, Qt::ControlModifier);
+    QWidget* focus = QApplication::focusWidget();
+    QTest::keyClick(focus ? focus : w.editor()->tabs(), Qt::Key_PageUp, Qt::ControlModifier);
     CHECK(w.editor()->tabs()->currentIndex() == page);
     // Page Down itself, aimed at the focused field, still steps it (10 steps of 1 m).
     windowEnd->setFocus();
@@ -418,9 +419,10 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     CHECK(c.operation.startX == 240.0);
     const QString warning = child<QLabel>(w, "caseWarningsText")->text();
     CHECK_FALSE(w.editor()->warningsBanner()->isHidden());
-    CHECK(warning.contains("operation: pantograph 2 starts at -60 m, 60 m before the line begins "
-                           "at 0 m, and runs without a contact wire until it reaches it; start "
-                           "the leading pantograph at 300 m or later."));
+    CHECK(
+        warning.contains("operation: pantograph 2 starts at -60 m, 60 m before the line begins "
+                         "at 0 m, and runs without a contact wire until it reaches it; start "
+                         "the leading pantograph at 300 m or later."));
     test::saveScreenshot(w, "signoff_new_case_trailing_off_the_line");
     // Set by hand, the run range stays as typed when the line changes.
     showTab(w, "Operation");

@@ -78,10 +78,11 @@ Span* spanOf(SimulationCase& c, std::size_t k, std::size_t i) {
 std::vector<Node> spanNodes(std::size_t k, std::size_t i) {
     const QString p = QString("catenary %1, span %2.").arg(k + 1).arg(i + 1);
     auto member = [&](const QString& name, auto ptr) {
-        return Node{field(p + name, [k, i, ptr](SimulationCase& c) {
-                        Span* s = spanOf(c, k, i);
-                        return s ? &(s->*ptr) : nullptr;
-                    }),
+        return Node{field(p + name,
+                          [k, i, ptr](SimulationCase& c) {
+                              Span* s = spanOf(c, k, i);
+                              return s ? &(s->*ptr) : nullptr;
+                          }),
                     {}};
     };
     return {member("length", &Span::length), member("start", &Span::start),
@@ -90,8 +91,7 @@ std::vector<Node> spanNodes(std::size_t k, std::size_t i) {
 
 Node catenaryNode(const SimulationCase& before, const SimulationCase& after, std::size_t k) {
     const QString p = QString("catenary %1").arg(k + 1);
-    const bool sameSpans =
-        before.catenaries[k].spans.size() == after.catenaries[k].spans.size();
+    const bool sameSpans = before.catenaries[k].spans.size() == after.catenaries[k].spans.size();
     const std::size_t spans = before.catenaries[k].spans.size();
     return {field(p, [k](SimulationCase& c) { return catenaryOf(c, k); }),
             [p, k, sameSpans, spans] {

@@ -7,8 +7,8 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QTabBar>
-#include <QTableView>
 #include <QTabWidget>
+#include <QTableView>
 #include <QVBoxLayout>
 #include <algorithm>
 
@@ -118,6 +118,7 @@ bool CaseEditor::eventFilter(QObject* watched, QEvent* event) {
     if (type == QEvent::Polish) {
         box->setFocusPolicy(Qt::StrongFocus);  // not WheelFocus: the wheel does not take it
     } else if (type == QEvent::Wheel) {
+        box->setFocusPolicy(Qt::StrongFocus);
         const QWidget* focus = QApplication::focusWidget();
         if (focus != box && !box->isAncestorOf(focus)) {
             event->ignore();  // goes on to the page (the scroll area scrolls)
@@ -143,6 +144,11 @@ bool CaseEditor::eventFilter(QObject* watched, QEvent* event) {
 
 int CaseEditor::addPage(EditorPage* page, const QString& title) {
     m_pages.push_back(page);
+    // The wheel does not take the focus (nor edit, see eventFilter); boxes made later get
+    // this when they are polished.
+    for (QWidget* w : page->findChildren<QWidget*>())
+        if (qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QComboBox*>(w))
+            w->setFocusPolicy(Qt::StrongFocus);
     connect(page, &EditorPage::changed, this, &CaseEditor::commit);
     connect(page, &EditorPage::inputProblemsChanged, this, &CaseEditor::revalidate);
     connect(page, &EditorPage::notice, this, &CaseEditor::notice);
@@ -160,6 +166,7 @@ void CaseEditor::removePage(EditorPage* page) {
     disconnect(page, nullptr, this, nullptr);
     m_tabs->removeTab(m_tabs->indexOf(page));
     page->hide();
+    page->setParent(nullptr);  // out of the window at once (findChild no longer sees it)
     page->deleteLater();
 }
 

@@ -9,8 +9,8 @@
 //
 // Computed on request (the Compute button) in a worker thread (QtConcurrent + QFutureWatcher)
 // from a copy of the case taken on the GUI thread; the page shows the case it computed, and
-// says so when the line or the mesh (what the statics use) has changed since. Errors of the case (validation, a dropper that
-// would be in compression) come back as one sentence naming where.
+// says so when the line or the mesh (what the statics use) has changed since. Errors of the case
+// (validation, a dropper that would be in compression) come back as one sentence naming where.
 //
 // Object names for tests: "computeStatics" (button), "staticsSpan" (spin box, 1-based span of
 // catenary 1), "staticsSummary" (label), "staticsTable", "staticsHeightPlot",
@@ -87,7 +87,7 @@ class StaticsPage : public EditorPage {
   private:
     void display(const StaticsReport& r);
     SimulationCase m_case;
-    SimulationCase m_computed;  // the case the shown statics were computed from
+    SimulationCase m_computed;                   // the case the shown statics were computed from
     QString m_computedSummary, m_computedStyle;  // their summary, restored when not stale
     bool m_stale = false;
     StaticsReport m_report;

@@ -42,6 +42,14 @@ QString dropperType(const DropperType& d) {
         .arg(localNumber(d.clampMassMessenger));
 }
 
+// The span's mid-span pre-sag in mm, or "per dropper" when its droppers give their own.
+QString presagMm(const Span& s) {
+    for (const Dropper& d : s.droppers)
+        if (d.presag)
+            return QObject::tr("per dropper");
+    return n(s.presag * 1e3, 0);
+}
+
 void addCatenary(ReportLayout& layout, const Catenary& cat, const QString& number) {
     layout.heading(QObject::tr("%1 Catenary: %2").arg(number, QString::fromStdString(cat.name)), 2);
     const QString ends = cat.ends == LineEnd::Fixed
@@ -93,7 +101,7 @@ void addCatenary(ReportLayout& layout, const Catenary& cat, const QString& numbe
                                   sp ? n(sp->length, 2) : QString(),
                                   n(sup.contactHeight, 3),
                                   n(sup.encumbrance, 3),
-                                  !sp ? QString() : std::any_of(sp->droppers.begin(), sp->droppers.end(), [](const Dropper& d) { return d.presag.has_value(); }) ? QObject::tr("per dropper") : n(sp->presag * 1e3, 0),
+                                  sp ? presagMm(*sp) : QString(),
                                   sp ? QString::number(sp->droppers.size()) : QString(),
                                   steadyArm(sup.steadyArm),
                                   messengerSupport(sup.messengerSupport)};
