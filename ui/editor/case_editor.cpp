@@ -125,14 +125,13 @@ bool CaseEditor::eventFilter(QObject* watched, QEvent* event) {
             return true;
         }
     } else {
+        // Ctrl+PgUp / Ctrl+PgDn are aimed at the pages (as in every tabbed window), not at
+        // the value of the box that has the focus (which would step 10 times).
         const auto* key = static_cast<QKeyEvent*>(event);
-        const bool chord = key->modifiers().testAnyFlags(Qt::ControlModifier | Qt::AltModifier);
         const int k = key->key();
-        if (chord && (k == Qt::Key_PageUp || k == Qt::Key_PageDown || k == Qt::Key_Up ||
-                      k == Qt::Key_Down)) {
-            // Aimed at the pages, not at the value: Ctrl+PgUp / Ctrl+PgDn turn the page.
-            if (key->modifiers().testFlag(Qt::ControlModifier) &&
-                (k == Qt::Key_PageUp || k == Qt::Key_PageDown) && m_tabs->count() > 0) {
+        if (key->modifiers().testFlag(Qt::ControlModifier) &&
+            (k == Qt::Key_PageUp || k == Qt::Key_PageDown)) {
+            if (m_tabs->count() > 0) {
                 const int step = k == Qt::Key_PageDown ? 1 : m_tabs->count() - 1;
                 m_tabs->setCurrentIndex((m_tabs->currentIndex() + step) % m_tabs->count());
             }

@@ -89,8 +89,8 @@ class CaseEditor : public QWidget {
   protected:
     // Ctrl+Z / Ctrl+Y reach the window's undo stack also while a spin box or a table cell of
     // the editor has the focus (their own line edits would otherwise take them). Spin and
-    // combo boxes take the mouse wheel only when they have the focus (else the page scrolls),
-    // and never a key with Ctrl or Alt: Ctrl+PgUp / Ctrl+PgDn go to the previous / next page.
+    // combo boxes take the mouse wheel only when they have the focus (else the page scrolls);
+    // Ctrl+PgUp / Ctrl+PgDn in them turn to the previous / next page, never step the value.
     bool eventFilter(QObject* watched, QEvent* event) override;
 
   private:
