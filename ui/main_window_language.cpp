@@ -63,6 +63,7 @@ void MainWindow::rebuildForLanguage() {
     auto* editor = new CaseEditor;
     editor->setCatalogue(m_catalogue.get());
     editor->setCase(old->currentCase());
+    editor->setFitsRunToLine(old->fitsRunToLine());
     m_editorScroll->takeWidget();  // `old`, deleted below
     m_editorScroll->setWidget(editor);
     m_editor = editor;
