@@ -349,7 +349,12 @@ void MainWindow::buildMenus() {
     QAction* undo = new QAction(tr("&Undo"), this);
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = new QAction(tr("&Redo"), this);
-    redo->setShortcuts({QKeySequence(QKeySequence::Redo), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    // The platform's redo keys and Ctrl+Y, once each (a key bound twice is an ambiguous
+    // shortcut that fires nothing: Ctrl+Y is the platform's own on some).
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::Key_Y)))
+        redoKeys << QKeySequence(Qt::CTRL | Qt::Key_Y);
+    redo->setShortcuts(redoKeys);
     undo->setEnabled(false);
     redo->setEnabled(false);
     m_undoAction = undo;

@@ -41,6 +41,7 @@
 #include "ui/editor/statics_page.hpp"
 #include "ui/editor/warnings_banner.hpp"
 #include "ui/main_window.hpp"
+#include "ui/results_window.hpp"
 #include "ui_test_support.hpp"
 #include "wait_for_run.hpp"
 #include "widget_input.hpp"
@@ -58,8 +59,14 @@ void openSignoffCase(ui::MainWindow& w) {
         db::readCaseFile(QString(CATENARIA_SOURCE_DIR) + "/tests/cases/" + kCase + ".json");
     INFO(read.errors.join("\n").toStdString());
     REQUIRE(read.ok());
+    // Its line differs from the catalogue's reference catenary of the same name: the case's
+    // own line, named after it (as the editor names a line it copies).
+    SimulationCase c = read.simulationCase;
+    c.catenaries[0].name = kCase;
     QString error;
-    REQUIRE(w.catalogue()->saveCase(read.simulationCase, &error));
+    const bool saved = w.catalogue()->saveCase(c, &error);
+    INFO(error.toStdString());
+    REQUIRE(saved);
     REQUIRE(w.openCase(kCase));
 }
 
@@ -247,7 +254,8 @@ TEST_CASE("nothing changes by itself: one undo step per edit, clean state, wheel
     CHECK(windowEnd->value() == 465.0);
     CHECK(w.editor()->tabs()->currentIndex() == page + 1);
     QWidget* focus = QApplication::focusWidget();
-    QTest::keyClick(focus ? focus : w.editor()->tabs(), Qt::Key_PageUp, Qt::ControlModifier);
+    REQUIRE(focus == w.editor()->tabs()->tabBar());
+    QTest::keyClick(focus, Qt::Key_PageUp, Qt::ControlModifier);
     CHECK(w.editor()->tabs()->currentIndex() == page);
     // Page Down itself, aimed at the focused field, still steps it (10 steps of 1 m).
     windowEnd->setFocus();
@@ -325,7 +333,7 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     child<QPushButton>(w, "runButton")->click();
     REQUIRE(test::waitForRun(w));
     CHECK(w.progress()->format().startsWith("done in"));
-    CHECK(w.resultsDock()->widget() == w.results());
+    CHECK(w.resultsDock()->widget() == static_cast<QWidget*>(w.results()));
     showTab(w, "Study");
     auto* samples = w.editor()->findChild<QSpinBox*>("studySamples");
     REQUIRE(samples);
@@ -349,7 +357,7 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     const SimulationCase& c = w.editor()->currentCase();
     CHECK(c.name == "new case");
     CHECK(w.progress()->format() == "ready");
-    CHECK(w.resultsDock()->widget() != w.results());
+    CHECK(w.resultsDock()->widget() != static_cast<QWidget*>(w.results()));
     CHECK(child<QLabel>(w, "noResults")->text() ==
           "No result of new case yet: Run (F5) computes it.");
     // The typed cell went with the old case: the new one's spans are the template's.
@@ -440,7 +448,7 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     CHECK(o.evaluation.windowStart == 240.0);
     CHECK(o.operation.startX == 210.0);
     CHECK(o.operation.endX == 695.0);
-    CHECK(w.resultsDock()->widget() == w.results());  // its stored result
+    CHECK(w.resultsDock()->widget() == static_cast<QWidget*>(w.results()));  // its stored result
     CHECK(w.results()->runCase().name == kCase);
     CHECK(w.progress()->format() == "ready");
     CHECK_FALSE(w.isModified());

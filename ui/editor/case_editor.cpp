@@ -110,31 +110,34 @@ bool CaseEditor::eventFilter(QObject* watched, QEvent* event) {
             return true;
     }
     const QEvent::Type type = event->type();
-    if (type != QEvent::Polish && type != QEvent::Wheel && type != QEvent::KeyPress)
-        return QWidget::eventFilter(watched, event);
-    QWidget* box = valueBox(watched);
-    if (!box || !isAncestorOf(box))
-        return QWidget::eventFilter(watched, event);
-    if (type == QEvent::Polish) {
-        box->setFocusPolicy(Qt::StrongFocus);  // not WheelFocus: the wheel does not take it
-    } else if (type == QEvent::Wheel) {
-        box->setFocusPolicy(Qt::StrongFocus);
-        const QWidget* focus = QApplication::focusWidget();
-        if (focus != box && !box->isAncestorOf(focus)) {
-            event->ignore();  // goes on to the page (the scroll area scrolls)
-            return true;
-        }
-    } else {
-        // Ctrl+PgUp / Ctrl+PgDn are aimed at the pages (as in every tabbed window), not at
-        // the value of the box that has the focus (which would step 10 times).
+    if (type == QEvent::KeyPress) {
+        // Ctrl+PgUp / Ctrl+PgDn anywhere in the editor turn its pages (as in every tabbed
+        // window), never step the value of the box that has the focus (by 10 steps).
+        auto* w = qobject_cast<QWidget*>(watched);
         const auto* key = static_cast<QKeyEvent*>(event);
         const int k = key->key();
-        if (key->modifiers().testFlag(Qt::ControlModifier) &&
+        if (w && isAncestorOf(w) && key->modifiers().testFlag(Qt::ControlModifier) &&
             (k == Qt::Key_PageUp || k == Qt::Key_PageDown)) {
             if (m_tabs->count() > 0) {
                 const int step = k == Qt::Key_PageDown ? 1 : m_tabs->count() - 1;
                 m_tabs->setCurrentIndex((m_tabs->currentIndex() + step) % m_tabs->count());
+                // The focus on the page tabs: further Ctrl+PgUp / Ctrl+PgDn turn the pages on.
+                m_tabs->tabBar()->setFocus(Qt::TabFocusReason);
             }
+            return true;
+        }
+        return QWidget::eventFilter(watched, event);
+    }
+    if (type != QEvent::Polish && type != QEvent::Wheel)
+        return QWidget::eventFilter(watched, event);
+    QWidget* box = valueBox(watched);
+    if (!box || !isAncestorOf(box))
+        return QWidget::eventFilter(watched, event);
+    box->setFocusPolicy(Qt::StrongFocus);  // not WheelFocus: the wheel does not take it
+    if (type == QEvent::Wheel) {
+        const QWidget* focus = QApplication::focusWidget();
+        if (focus != box && !box->isAncestorOf(focus)) {
+            event->ignore();  // goes on to the page (the scroll area scrolls)
             return true;
         }
     }

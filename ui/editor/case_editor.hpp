@@ -91,7 +91,8 @@ class CaseEditor : public QWidget {
     // Ctrl+Z / Ctrl+Y reach the window's undo stack also while a spin box or a table cell of
     // the editor has the focus (their own line edits would otherwise take them). Spin and
     // combo boxes take the mouse wheel only when they have the focus (else the page scrolls);
-    // Ctrl+PgUp / Ctrl+PgDn in them turn to the previous / next page, never step the value.
+    // Ctrl+PgUp / Ctrl+PgDn anywhere in the editor turn to the previous / next page, never
+    // step the value of the box that has the focus.
     bool eventFilter(QObject* watched, QEvent* event) override;
 
   private:
