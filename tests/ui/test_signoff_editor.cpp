@@ -109,6 +109,7 @@ void typeKeys(QAbstractSpinBox* box, const QString& text) {
 // Types `text` into a cell of the table as a user does: F2 opens the cell, the text replaces
 // its content, Enter writes it.
 void typeCell(QTableWidget* t, int row, int col, const QString& text) {
+    QApplication::processEvents();  // what the window does between a click and typing
     t->setFocus();
     t->setCurrentCell(row, col);
     QTest::keyClick(t, Qt::Key_F2);
@@ -121,6 +122,7 @@ void typeCell(QTableWidget* t, int row, int col, const QString& text) {
     QTest::keyClicks(line, text);
     QTest::keyClick(line, Qt::Key_Return);
     QApplication::processEvents();
+    CHECK(t->item(row, col)->text() == text);
 }
 
 // One notch of the mouse wheel over the widget (up), as the window system sends it.
@@ -390,6 +392,7 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     REQUIRE(c.catenaries[0].spans.size() == 12);
     typeCell(spans, 5, 0, "45");
     REQUIRE(c.catenaries[0].spans[5].length == 45.0);
+    typeCell(spans, 5, 4, "4.5, 11.25, 18, 22.5, 27, 33.75, 40.5");  // its droppers within it
     // A second pantograph, 200 m behind the first.
     showTab(w, "Pantographs");
     QPushButton* addLike = nullptr;
@@ -436,7 +439,13 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     showTab(w, "Operation");
     typeKeys(child<QDoubleSpinBox>(w, "startPosition"), "300");
     CHECK_FALSE(w.editor()->fitsRunToLine());
-    CHECK(w.editor()->warningsBanner()->isHidden());
+    // Pantograph 2 now starts on the line; the leading one misses the window's first 60 m,
+    // and the banner says that instead.
+    const QString now = child<QLabel>(w, "caseWarningsText")->text();
+    CHECK_FALSE(now.contains("starts at"));
+    CHECK(
+        now.contains("the leading pantograph crosses only 300 to 465 m of the window 240 to "
+                     "465 m"));
     showTab(w, "Pantographs");
     typeCell(train, 1, 1, "200");
     CHECK(c.operation.startX == 300.0);
