@@ -1358,6 +1358,10 @@ previa [mm]</translation>
         <translation>Elevación medida en los soportes (números)</translation>
     </message>
     <message>
+        <source>Set from the line of this new case: the window is the middle third of the line, between its nearest supports, and the uplift is measured at the supports inside it; the run on the Operation page lets every pantograph cross the whole window. They follow the line as you edit it, until you change one of them.</source>
+        <translation>Fijados a partir de la línea de este caso nuevo: la ventana es el tercio central de la línea, entre sus apoyos más cercanos, y la elevación se mide en los apoyos que quedan dentro; el recorrido de la página Explotación permite que cada pantógrafo cruce toda la ventana. Siguen a la línea mientras la edita, hasta que usted cambie alguno de ellos.</translation>
+    </message>
+    <message>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>

@@ -134,6 +134,16 @@ void wheel(QWidget* target) {
     QApplication::processEvents();
 }
 
+// A screenshot of the window with the editor over its whole width (the results dock closed
+// for it, then opened again).
+void shotOfTheEditor(ui::MainWindow& w, const QString& name) {
+    w.resultsDock()->hide();
+    QApplication::processEvents();
+    test::saveScreenshot(w, name);
+    w.resultsDock()->show();
+    QApplication::processEvents();
+}
+
 const ui::CaseEditCommand* lastEdit(ui::MainWindow& w) {
     QUndoStack* stack = w.undoStack();
     REQUIRE(stack->index() > 0);
@@ -296,9 +306,7 @@ TEST_CASE("warnings only when true: time step, statics after a run", "[ui][signo
     CHECK_FALSE(summary->text().contains("changed"));
     CHECK(banner->isHidden());
     showTab(w, "Statics");
-    w.resultsDock()->hide();
-    test::saveScreenshot(w, "signoff_statics_after_run");
-    w.resultsDock()->show();
+    shotOfTheEditor(w, "signoff_statics_after_run");
 
     // The speed is no input of the statics: still current.
     showTab(w, "Operation");
@@ -335,6 +343,13 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     child<QPushButton>(w, "runButton")->click();
     REQUIRE(test::waitForRun(w));
     CHECK(w.progress()->format().startsWith("done in"));
+    {
+        showTab(w, "Statics");
+        QSignalSpy done(w.editor()->staticsPage(), &ui::StaticsPage::computed);
+        child<QPushButton>(w, "computeStatics")->click();
+        REQUIRE(done.wait(60000));
+        REQUIRE(child<QLabel>(w, "staticsSummary")->text().startsWith("Computed in "));
+    }
     CHECK(w.resultsDock()->widget() == static_cast<QWidget*>(w.results()));
     showTab(w, "Study");
     auto* samples = w.editor()->findChild<QSpinBox*>("studySamples");
@@ -374,6 +389,8 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     CHECK(child<QLineEdit>(w, "studyName")->text() == "new case, study");
     CHECK(w.undoStack()->count() == 0);
     CHECK(w.isModified());  // never saved
+    CHECK(child<QLabel>(w, "staticsSummary")->text() == "Not computed yet: press Compute statics.");
+    CHECK(child<QTableWidget>(w, "staticsTable")->rowCount() == 0);
 
     // Its run range fits the template's 600 m: the middle third (200 to 400 m) on its nearest
     // supports, the supports inside it, the run through it.
@@ -419,9 +436,8 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     CHECK(child<QLineEdit>(w, "upliftSupports")->text() == "5, 6, 7, 8, 9");
     CHECK(child<QDoubleSpinBox>(w, "windowStart")->value() == 240.0);
     CHECK(child<QDoubleSpinBox>(w, "windowEnd")->value() == 465.0);
-    w.resultsDock()->hide();
-    test::saveScreenshot(w, "signoff_new_case_evaluation");
-    w.resultsDock()->show();
+    CHECK(child<QLabel>(w, "evaluationFollowsLine")->isVisible());
+    shotOfTheEditor(w, "signoff_new_case_evaluation");
 
     // 300 m behind: the window cannot move, the trailing pantograph would start 60 m before
     // the line, and the banner says so with what to do.
@@ -439,6 +455,7 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     showTab(w, "Operation");
     typeKeys(child<QDoubleSpinBox>(w, "startPosition"), "300");
     CHECK_FALSE(w.editor()->fitsRunToLine());
+    CHECK(child<QLabel>(w, "evaluationFollowsLine")->isHidden());
     // Pantograph 2 now starts on the line; the leading one misses the window's first 60 m,
     // and the banner says that instead.
     const QString now = child<QLabel>(w, "caseWarningsText")->text();
@@ -461,4 +478,5 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     CHECK(w.results()->runCase().name == kCase);
     CHECK(w.progress()->format() == "ready");
     CHECK_FALSE(w.isModified());
+    CHECK(child<QLabel>(w, "staticsSummary")->text() == "Not computed yet: press Compute statics.");
 }

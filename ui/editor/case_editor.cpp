@@ -259,12 +259,18 @@ void CaseEditor::replaceCase(const SimulationCase& c, bool fitsRunToLine) {
         view->reset();
     if (QWidget* focus = QApplication::focusWidget(); focus && isAncestorOf(focus))
         focus->clearFocus();
-    m_fitRunToLine = fitsRunToLine;
+    setFitsRunToLine(fitsRunToLine);
+    m_statics->clear();  // the statics of the case before are not this one's
     SimulationCase fitted = c;
     if (fitsRunToLine)
         fitRunToLine(fitted);
     setCase(fitted);
     m_tabs->setCurrentIndex(0);
+}
+
+void CaseEditor::setFitsRunToLine(bool fits) {
+    m_fitRunToLine = fits;
+    m_evaluation->setFollowsLine(fits);
 }
 
 QStringList CaseEditor::pendingInput() const {
@@ -287,7 +293,7 @@ void CaseEditor::commit(const EditorPage::Change& change) {
     change(m_case);
     // A new case's run range follows its line until the run range itself is edited.
     if (m_fitRunToLine && runRangeEdited(before, m_case))
-        m_fitRunToLine = false;
+        setFitsRunToLine(false);
     keepUpliftPointsOnTheirSupports(before, m_case);
     if (m_fitRunToLine && lineOrTrainMoved(before, m_case))
         fitRunToLine(m_case);

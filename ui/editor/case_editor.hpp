@@ -46,7 +46,7 @@ class CaseEditor : public QWidget {
     // uplift supports follow its line (core/model/run_range.hpp) until they are edited.
     void replaceCase(const SimulationCase& c, bool fitsRunToLine = false);
     bool fitsRunToLine() const { return m_fitRunToLine; }
-    void setFitsRunToLine(bool fits) { m_fitRunToLine = fits; }
+    void setFitsRunToLine(bool fits);
     // Input typed on the pages that the case does not hold (text in a number cell), one
     // sentence each; discardPendingInput() shows the case's values again (an Undo of that
     // typing: the case itself does not change).

@@ -37,6 +37,17 @@ EvaluationPage::EvaluationPage(QWidget* parent) : EditorPage(parent) {
     f->addRow(tr("Low-pass filter (4th-order Butterworth, zero phase)"), m_filter);
     f->addRow(tr("Uplift measured at supports (numbers)"), m_uplift);
     f->addRow(QString(), m_upliftAt);
+    m_followsLine = new QLabel;
+    m_followsLine->setObjectName("evaluationFollowsLine");
+    m_followsLine->setWordWrap(true);
+    m_followsLine->setStyleSheet("color: #555555;");
+    m_followsLine->setText(
+        tr("Set from the line of this new case: the window is the middle third of the line, "
+           "between its nearest supports, and the uplift is measured at the supports inside "
+           "it; the run on the Operation page lets every pantograph cross the whole window. "
+           "They follow the line as you edit it, until you change one of them."));
+    m_followsLine->hide();
+    f->addRow(QString(), m_followsLine);
     connect(m_winStart, &QDoubleSpinBox::valueChanged, this,
             [this](double v) { edit([v](SimulationCase& c) { c.evaluation.windowStart = v; }); });
     connect(m_winEnd, &QDoubleSpinBox::valueChanged, this,
@@ -44,6 +55,10 @@ EvaluationPage::EvaluationPage(QWidget* parent) : EditorPage(parent) {
     connect(m_filter, &QDoubleSpinBox::valueChanged, this,
             [this](double v) { edit([v](SimulationCase& c) { c.evaluation.filterCutoff = v; }); });
     connect(m_uplift, &QLineEdit::editingFinished, this, &EvaluationPage::upliftEdited);
+}
+
+void EvaluationPage::setFollowsLine(bool follows) {
+    m_followsLine->setVisible(follows);
 }
 
 QString EvaluationPage::upliftText(const SimulationCase& c) {

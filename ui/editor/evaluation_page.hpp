@@ -24,6 +24,9 @@ class EvaluationPage : public EditorPage {
     // "6, 7" for supports 6 and 7 of the first catenary, "2:3" for support 3 of the second,
     // "361.5 m" for a position; the text of the uplift field for the case's points.
     static QString upliftText(const SimulationCase& c);
+    // A new case: the window and the uplift supports are set from its line (and follow it
+    // until they are edited); the page says so.
+    void setFollowsLine(bool follows);
 
   private:
     void refresh(const SimulationCase& c);
@@ -32,6 +35,7 @@ class EvaluationPage : public EditorPage {
     QDoubleSpinBox *m_winStart = nullptr, *m_winEnd = nullptr, *m_filter = nullptr;
     QLineEdit* m_uplift = nullptr;
     QLabel* m_upliftAt = nullptr;
+    QLabel* m_followsLine = nullptr;
     SimulationCase m_case;  // the case last loaded (support positions)
     QString m_upliftProblem;
 };

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <exception>
 #include <stdexcept>
+#include <utility>
 
 #include "db/case_json.hpp"
 #include "statics/line_statics.hpp"
@@ -168,6 +169,8 @@ StaticsPage::StaticsPage(QWidget* parent) : EditorPage(parent) {
     connect(m_compute, &QPushButton::clicked, this, &StaticsPage::compute);
     connect(&m_watcher, &QFutureWatcher<StaticsReport>::finished, this, [this] {
         m_compute->setEnabled(true);
+        if (std::exchange(m_discard, false))
+            return;
         display(m_watcher.result());
         emit computed();
     });
@@ -204,6 +207,23 @@ void StaticsPage::setCase(const SimulationCase& c) {
         m_summary->setText(m_computedSummary);
         m_summary->setStyleSheet(m_computedStyle);
     }
+}
+
+void StaticsPage::clear() {
+    if (busy())
+        m_discard = true;  // a computation going on is of the case before: not shown
+    m_report = StaticsReport{};
+    m_stale = false;
+    m_table->setRowCount(0);
+    for (QCustomPlot* p : {m_heights, m_droppers, m_elasticity}) {
+        p->clearGraphs();
+        p->replot();
+    }
+    m_summary->setText(tr("Not computed yet: press Compute statics."));
+    m_summary->setStyleSheet(QString());
+    const QSignalBlocker block(m_span);
+    m_span->setRange(1, 1);  // the next case sets a central span
+    m_span->setValue(1);
 }
 
 bool StaticsPage::busy() const {

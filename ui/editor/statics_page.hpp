@@ -76,6 +76,9 @@ class StaticsPage : public EditorPage {
     void load(const SimulationCase& c) override { setCase(c); }
     // The case to compute (copied). Marks a shown result as out of date.
     void setCase(const SimulationCase& c);
+    // Forgets the statics shown (another case is opened): "not computed yet", the span of
+    // the elasticity back to a central one.
+    void clear();
     // Starts a computation of the current case (as the Compute button does).
     void compute();
     bool busy() const;
@@ -90,6 +93,7 @@ class StaticsPage : public EditorPage {
     SimulationCase m_computed;                   // the case the shown statics were computed from
     QString m_computedSummary, m_computedStyle;  // their summary, restored when not stale
     bool m_stale = false;
+    bool m_discard = false;  // the computation going on was of a case since replaced
     StaticsReport m_report;
     QFutureWatcher<StaticsReport> m_watcher;
     QPushButton* m_compute = nullptr;
