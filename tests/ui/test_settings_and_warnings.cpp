@@ -84,7 +84,10 @@ TEST_CASE("warnings show in an amber banner below the tabs and do not block a ru
     CHECK(shown == core);
     CHECK(shown.filter("350 km/h is above 70 % of the wave speed 438 km/h").size() == 1);
     const QString text = child<QLabel>(*banner, "caseWarningsText")->text();
-    CHECK(text.contains(QString("%1 warnings (the case can still be run):").arg(shown.size())));
+    // The wave-speed warning alone (the 0.5 ms step fits the run to a few parts in a million:
+    // no time-step warning, issue 22 item 5).
+    CHECK(shown.size() == 1);
+    CHECK(text.contains("Warning (the case can still be run):"));
     // Below the tabs, above the red problems label; the run button stays on.
     CHECK(banner->geometry().top() >= w.editor()->tabs()->geometry().bottom());
     CHECK(child<QLabel>(w, "caseProblems")->text().isEmpty());
