@@ -30,6 +30,7 @@
 #include <QSqlRelationalDelegate>
 #include <QSqlRelationalTableModel>
 #include <QSqlTableModel>
+#include <QStackedWidget>
 #include <QStandardItemModel>
 #include <QStatusBar>
 #include <QTableView>
@@ -109,12 +110,17 @@ MainWindow::MainWindow(const QString& cataloguePath, QWidget* parent) : QMainWin
     m_results->setCatalogue(m_catalogue.get());
     m_resultsDock = new QDockWidget(tr("Results"), this);
     m_resultsDock->setObjectName("resultsDock");
-    m_resultsDock->setWidget(m_results);
-    m_noResults = new QLabel(m_resultsDock);
+    // The results, or the sentence that the open case has none yet, on one stack: the dock
+    // keeps the results' size either way.
+    m_resultsStack = new QStackedWidget;
+    m_resultsStack->setObjectName("resultsStack");
+    m_resultsStack->addWidget(m_results);
+    m_noResults = new QLabel;
     m_noResults->setObjectName("noResults");
     m_noResults->setAlignment(Qt::AlignCenter);
     m_noResults->setWordWrap(true);
-    m_noResults->hide();
+    m_resultsStack->addWidget(m_noResults);
+    m_resultsDock->setWidget(m_resultsStack);
     addDockWidget(Qt::RightDockWidgetArea, m_resultsDock);
     resizeDocks({m_resultsDock}, {760}, Qt::Horizontal);
     m_help = new HelpWindow(this);
@@ -270,21 +276,14 @@ void MainWindow::updateModified() {
 }
 
 void MainWindow::showResultsOfThisCase(bool hasResult) {
-    if (hasResult) {
-        if (m_resultsDock->widget() != m_results) {
-            m_noResults->hide();
-            m_resultsDock->setWidget(m_results);
-            m_results->show();
-        }
-        return;
-    }
-    m_noResults->setText(tr("No result of %1 yet: Run (F5) computes it.")
-                             .arg(QString::fromStdString(m_editor->currentCase().name)));
-    if (m_resultsDock->widget() != m_noResults) {
-        m_results->hide();
-        m_resultsDock->setWidget(m_noResults);
-        m_noResults->show();
-    }
+    if (!hasResult)
+        m_noResults->setText(tr("No result of %1 yet: Run (F5) computes it.")
+                                 .arg(QString::fromStdString(m_editor->currentCase().name)));
+    m_resultsStack->setCurrentWidget(hasResult ? static_cast<QWidget*>(m_results) : m_noResults);
+}
+
+bool MainWindow::showsResults() const {
+    return m_resultsStack->currentWidget() == m_results;
 }
 
 bool MainWindow::showOtherCase(const SimulationCase& c, bool fresh) {

@@ -22,6 +22,7 @@ class QDialog;
 class QDockWidget;
 class QScrollArea;
 class QLabel;
+class QStackedWidget;
 
 namespace catenaria::ui {
 
@@ -48,6 +49,9 @@ class MainWindow : public QMainWindow {
     CaseEditor* editor() const { return m_editor; }
     ResultsWindow* results() const { return m_results; }
     QDockWidget* resultsDock() const { return m_resultsDock; }
+    // The results dock shows the results window (a run of the open case), not the sentence
+    // that there is none yet.
+    bool showsResults() const;
     HelpWindow* help() const { return m_help; }
     // F1: the user guide at the page of the current tab.
     void showHelp();
@@ -142,7 +146,8 @@ class MainWindow : public QMainWindow {
     bool m_neverSaved = false;  // a new case, or one renamed by Save as and not yet saved
     EditorPage* m_study = nullptr;
     QLabel* m_noResults = nullptr;  // in the results dock while the open case has no result
-    SimulationCase m_runCase;       // the inputs of the run going on (stored with its result)
+    QStackedWidget* m_resultsStack = nullptr;  // in the dock: the results or that sentence
+    SimulationCase m_runCase;  // the inputs of the run going on (stored with its result)
     QString m_lastMessage;
     std::shared_ptr<const dynamics::SimulationResult>
         m_lastResult;  // the newest result: exports, overlaid on the next run of its case

@@ -19,6 +19,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QStackedWidget>
 #include <QTabWidget>
 #include <QTimer>
 #include <QToolBar>
@@ -76,7 +77,7 @@ void MainWindow::rebuildForLanguage() {
     m_editor->setReadOnly(isRunning());
 
     // The results: the same run, its date, the compared runs (ticked again) and the same page.
-    const bool showsRun = m_resultsDock->widget() == m_results;
+    const bool showsRun = showsResults();
     ResultsWindow* before = m_results;
     auto* results = new ResultsWindow;
     results->setObjectName("resultsWindow");
@@ -91,8 +92,8 @@ void MainWindow::rebuildForLanguage() {
     for (const ComparedRun& run : compared)
         results->runList()->setTicked(run.id, true);
     results->tabs()->setCurrentIndex(before->tabs()->currentIndex());
-    m_resultsDock->setWidget(results);
-    results->show();
+    m_resultsStack->insertWidget(0, results);
+    m_resultsStack->removeWidget(before);
     m_results = results;
     before->hide();
     before->deleteLater();

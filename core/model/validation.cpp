@@ -473,7 +473,7 @@ std::vector<std::string> caseWarnings(const SimulationCase& c) {
     }
     const auto& s = c.solver;
     // The step is fitted to a whole number of steps between the start and the end position;
-    // the rules below judge the step the run uses.
+    // the rules below judge the step the run uses (and name the step asked for).
     double step = s.timeStep;
     if (s.timeStep > 0.0 && v > 0.0 && c.operation.endX > c.operation.startX &&
         std::isfinite(s.timeStep)) {
@@ -501,14 +501,15 @@ std::vector<std::string> caseWarnings(const SimulationCase& c) {
     if (step > 0.0 && std::isfinite(step)) {
         const double fc = c.evaluation.filterCutoff;
         if (fc > 0.0 && std::isfinite(fc) && step * fc * kStepsPerCutoffPeriod > 1.0 + 1e-9)
-            out.push_back("solver: the time step " + num(step * 1e3) + " ms gives fewer than " +
-                          num(kStepsPerCutoffPeriod) + " steps per period of the " + num(fc) +
+            out.push_back("solver: the time step " + num(s.timeStep * 1e3) +
+                          " ms gives fewer than " + num(kStepsPerCutoffPeriod) +
+                          " steps per period of the " + num(fc) +
                           " Hz cut-off, so the evaluated band is integrated with errors of "
                           "several per cent; use at most " +
                           num(1e3 / (kStepsPerCutoffPeriod * fc)) + " ms.");
         const double le = s.maxElementLength;
         if (v > 0.0 && le > 0.0 && std::isfinite(v) && v * step > le * (1.0 + 1e-9))
-            out.push_back("solver: the pantographs travel " + num(v * step) +
+            out.push_back("solver: the pantographs travel " + num(v * s.timeStep) +
                           " m per time step, more than the element length " + num(le) +
                           " m, so the contact runs past elements between steps; use at most " +
                           num(le / v * 1e3) + " ms.");

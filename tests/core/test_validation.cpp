@@ -250,8 +250,7 @@ TEST_CASE("warnings are a channel of their own", "[core][validation]") {
     }
     SECTION("a trailing pantograph that starts before the line says so and what to do") {
         c.train.push_back(c.train.front());
-        c.train.back().offset = 200.0;  // starts at 10 − 200 = −190 m
-        c.operation.endX = 400.0;       // it crosses the window 240 to 360 m
+        c.train.back().offset = 200.0;  // starts at 10 − 200 = −190 m, crosses 240 to 360 m
         const auto w = caseWarnings(c);
         REQUIRE(w.size() == 1);
         CHECK(w[0] ==

@@ -350,7 +350,7 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
         REQUIRE(done.wait(60000));
         REQUIRE(child<QLabel>(w, "staticsSummary")->text().startsWith("Computed in "));
     }
-    CHECK(w.resultsDock()->widget() == static_cast<QWidget*>(w.results()));
+    CHECK(w.showsResults());
     showTab(w, "Study");
     auto* samples = w.editor()->findChild<QSpinBox*>("studySamples");
     REQUIRE(samples);
@@ -374,7 +374,7 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     const SimulationCase& c = w.editor()->currentCase();
     CHECK(c.name == "new case");
     CHECK(w.progress()->format() == "ready");
-    CHECK(w.resultsDock()->widget() != static_cast<QWidget*>(w.results()));
+    CHECK(!w.showsResults());
     CHECK(child<QLabel>(w, "noResults")->text() ==
           "No result of new case yet: Run (F5) computes it.");
     // The typed cell went with the old case: the new one's spans are the template's.
@@ -474,7 +474,7 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     CHECK(o.evaluation.windowStart == 240.0);
     CHECK(o.operation.startX == 210.0);
     CHECK(o.operation.endX == 695.0);
-    CHECK(w.resultsDock()->widget() == static_cast<QWidget*>(w.results()));  // its stored result
+    CHECK(w.showsResults());  // its stored result
     CHECK(w.results()->runCase().name == kCase);
     CHECK(w.progress()->format() == "ready");
     CHECK_FALSE(w.isModified());
