@@ -216,7 +216,7 @@ TEST_CASE("a trailing pantograph that never crosses the window is warned of and 
     CHECK(std::none_of(v.checks.begin(), v.checks.end(),
                        [](const post::Check& k) { return k.pantograph == 1; }));
     // Once it crosses the window it is judged like the first.
-    c.train[1].offset = 20.0;
+    c.train[1].offset = 10.0;  // (it starts on the line: no warning about it at all)
     const auto w2 = caseWarnings(c);
     CHECK(std::none_of(w2.begin(), w2.end(), [](const std::string& w) {
         return w.find("pantograph 2") != std::string::npos;
