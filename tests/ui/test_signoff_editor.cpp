@@ -450,7 +450,7 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
         warning.contains("operation: pantograph 2 starts at -60 m, 60 m before the line begins "
                          "at 0 m, and runs without a contact wire until it reaches it; start "
                          "the leading pantograph at 300 m or later."));
-    test::saveScreenshot(w, "signoff_new_case_trailing_off_the_line");
+    shotOfTheEditor(w, "signoff_new_case_trailing_off_the_line");
     // Set by hand, the run range stays as typed when the line changes.
     showTab(w, "Operation");
     typeKeys(child<QDoubleSpinBox>(w, "startPosition"), "300");
