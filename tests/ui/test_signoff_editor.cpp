@@ -255,6 +255,7 @@ TEST_CASE("nothing changes by itself: one undo step per edit, clean state, wheel
     CHECK(w.lastMessage() ==
           "Speed: 5000.0 km/h is outside the range of this field, 0.0 to 600.0 km/h; it keeps "
           "290.0 km/h.");
+    shotOfTheEditor(w, "signoff_speed_out_of_range_refused");
 
     // 8. Ctrl+PgDn in the evaluation window's end turns the page and leaves 465 m as it is.
     showTab(w, "Evaluation");
@@ -273,7 +274,6 @@ TEST_CASE("nothing changes by itself: one undo step per edit, clean state, wheel
     windowEnd->setFocus();
     QTest::keyClick(windowEnd, Qt::Key_PageDown);
     CHECK(w.editor()->currentCase().evaluation.windowEnd == 455.0);
-    test::saveScreenshot(w, "signoff_undo_range_refused");
 }
 
 TEST_CASE("warnings only when true: time step, statics after a run", "[ui][signoff]") {
