@@ -19,6 +19,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QStackedWidget>
 #include <QTabWidget>
 #include <QTimer>
 #include <QToolBar>
@@ -63,6 +64,7 @@ void MainWindow::rebuildForLanguage() {
     auto* editor = new CaseEditor;
     editor->setCatalogue(m_catalogue.get());
     editor->setCase(old->currentCase());
+    editor->setFitsRunToLine(old->fitsRunToLine());
     m_editorScroll->takeWidget();  // `old`, deleted below
     m_editorScroll->setWidget(editor);
     m_editor = editor;
@@ -75,6 +77,7 @@ void MainWindow::rebuildForLanguage() {
     m_editor->setReadOnly(isRunning());
 
     // The results: the same run, its date, the compared runs (ticked again) and the same page.
+    const bool showsRun = showsResults();
     ResultsWindow* before = m_results;
     auto* results = new ResultsWindow;
     results->setObjectName("resultsWindow");
@@ -89,12 +92,13 @@ void MainWindow::rebuildForLanguage() {
     for (const ComparedRun& run : compared)
         results->runList()->setTicked(run.id, true);
     results->tabs()->setCurrentIndex(before->tabs()->currentIndex());
-    m_resultsDock->setWidget(results);
-    results->show();
+    m_resultsStack->insertWidget(0, results);
+    m_resultsStack->removeWidget(before);
     m_results = results;
     before->hide();
     before->deleteLater();
     m_resultsDock->setWindowTitle(tr("Results"));
+    showResultsOfThisCase(showsRun);  // or the sentence that there is none, in the new language
 
     // The menus and the tool bar (the undo stack and its state stay).
     for (QAction* a : menuBar()->actions())
@@ -111,8 +115,7 @@ void MainWindow::rebuildForLanguage() {
     buildMenus();
     restoreState(state);
     updateRecentMenu();
-    m_undoAction->setEnabled(!isRunning() && m_undo->canUndo());
-    m_redoAction->setEnabled(!isRunning() && m_undo->canRedo());
+    updateUndoActions();
 
     // The run row and the window title.
     labelRunRow();

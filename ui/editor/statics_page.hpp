@@ -9,8 +9,8 @@
 //
 // Computed on request (the Compute button) in a worker thread (QtConcurrent + QFutureWatcher)
 // from a copy of the case taken on the GUI thread; the page shows the case it computed, and
-// says so when the case has changed since. Errors of the case (validation, a dropper that
-// would be in compression) come back as one sentence naming where.
+// says so when the line or the mesh (what the statics use) has changed since. Errors of the case
+// (validation, a dropper that would be in compression) come back as one sentence naming where.
 //
 // Object names for tests: "computeStatics" (button), "staticsSpan" (spin box, 1-based span of
 // catenary 1), "staticsSummary" (label), "staticsTable", "staticsHeightPlot",
@@ -62,6 +62,10 @@ struct StaticsReport {
 // catenary 1; out of range → error.
 StaticsReport computeStatics(const SimulationCase& c, int span);
 
+// True when the statics of `a` and `b` are the same: the same catenaries and element length
+// (`wholeCase`: the same case, for statics that failed on validation of any part).
+bool sameStaticsInputs(const SimulationCase& a, const SimulationCase& b, bool wholeCase);
+
 // A read-only page: it never edits the case. The host calls load() on every change of the
 // case (CaseEditor connects its edited() signal), so the page computes what the editor holds.
 class StaticsPage : public EditorPage {
@@ -72,6 +76,9 @@ class StaticsPage : public EditorPage {
     void load(const SimulationCase& c) override { setCase(c); }
     // The case to compute (copied). Marks a shown result as out of date.
     void setCase(const SimulationCase& c);
+    // Forgets the statics shown (another case is opened): "not computed yet", the span of
+    // the elasticity back to a central one.
+    void clear();
     // Starts a computation of the current case (as the Compute button does).
     void compute();
     bool busy() const;
@@ -83,7 +90,10 @@ class StaticsPage : public EditorPage {
   private:
     void display(const StaticsReport& r);
     SimulationCase m_case;
+    SimulationCase m_computed;                   // the case the shown statics were computed from
+    QString m_computedSummary, m_computedStyle;  // their summary, restored when not stale
     bool m_stale = false;
+    bool m_discard = false;  // the computation going on was of a case since replaced
     StaticsReport m_report;
     QFutureWatcher<StaticsReport> m_watcher;
     QPushButton* m_compute = nullptr;
