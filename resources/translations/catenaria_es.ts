@@ -1279,6 +1279,12 @@ hilo de contacto [m]</translation>
 previa [mm]</translation>
     </message>
     <message>
+        <source>as cut
+[m]</source>
+        <translation>cortada
+[m]</translation>
+    </message>
+    <message>
         <source>Distance of the dropper from the span&apos;s start support, m.</source>
         <translation>Distancia de la péndola al apoyo inicial del vano, m.</translation>
     </message>
@@ -1293,6 +1299,10 @@ previa [mm]</translation>
     <message>
         <source>Contact-wire pre-sag at this dropper below the line between the supports, mm (optional; data sheets give e.g. 0/24/41/52/55/52/41/24/0 mm). Blank: the span&apos;s pre-sag parabola.</source>
         <translation>Flecha previa del hilo de contacto en esta péndola, bajo la recta entre los apoyos, mm (opcional; las fichas técnicas dan p. ej. 0/24/41/52/55/52/41/24/0 mm). En blanco: la parábola de flecha previa del vano.</translation>
+    </message>
+    <message>
+        <source>The dropper&apos;s unstretched length as cut or installed, m (optional; the line as built). When given it wins over the designed height: the dropper has this length and the wire hangs where the equilibrium puts it (the Statics page shows where). Blank: the length the design statics compute.</source>
+        <translation>Longitud sin estirar de la péndola tal como se cortó o instaló, m (opcional; la línea construida). Si se da, prevalece sobre la altura de proyecto: la péndola tiene esta longitud y el hilo cuelga donde lo pone el equilibrio (la página Estática muestra dónde). En blanco: la longitud que calcula la estática de proyecto.</translation>
     </message>
     <message>
         <source>Add a dropper</source>
@@ -5074,6 +5084,50 @@ rigidez [N/m]</translation>
         <translation>Vano de la catenaria 1 (contando desde 1) a lo largo del cual se muestra la elasticidad estática del hilo de contacto, en mm por N de fuerza hacia arriba; lo típico es un vano central.</translation>
     </message>
     <message>
+        <source>Statics of the line</source>
+        <translation>Estática de la línea</translation>
+    </message>
+    <message>
+        <source>automatic: as built when lengths as cut are given</source>
+        <translation>automática: la de la línea construida si hay longitudes de corte</translation>
+    </message>
+    <message>
+        <source>design: dropper lengths from the drawing</source>
+        <translation>de proyecto: longitudes de péndola a partir del plano</translation>
+    </message>
+    <message>
+        <source>as built: droppers of the lengths as cut</source>
+        <translation>línea construida: péndolas de las longitudes de corte</translation>
+    </message>
+    <message>
+        <source>Design: every dropper&apos;s length is computed so that the contact wire sits at its designed height. As built: the droppers have the lengths they were cut to (the dropper table&apos;s &quot;as cut&quot; column, or the design&apos;s length where none is given) and the wire hangs where the equilibrium puts it; a dropper too long for where it hangs is slack and carries nothing. Automatic: as built as soon as one length as cut is given.</source>
+        <translation>De proyecto: la longitud de cada péndola se calcula para que el hilo de contacto quede a su altura de proyecto. Línea construida: las péndolas tienen las longitudes a las que se cortaron (la columna «cortada» de la tabla de péndolas, o la longitud de proyecto donde no se da ninguna) y el hilo cuelga donde lo pone el equilibrio; una péndola demasiado larga para donde cuelga queda floja y no soporta nada. Automática: la de la línea construida en cuanto se da una longitud de corte.</translation>
+    </message>
+    <message>
+        <source>Export schedule…</source>
+        <translation>Exportar despiece…</translation>
+    </message>
+    <message>
+        <source>Writes the dropper schedule of the statics shown as a CSV file: per catenary, span and dropper its position, type, unstretched length (to the millimetre for cutting), clamp-to-clamp length, designed contact-wire height and static force; stitch droppers named by their support.</source>
+        <translation>Escribe el despiece de péndolas de la estática mostrada en un archivo CSV: por catenaria, vano y péndola su posición, tipo, longitud sin estirar (al milímetro para el corte), longitud entre grapas, altura de proyecto del hilo de contacto y fuerza estática; las péndolas de atirantado, nombradas por su soporte.</translation>
+    </message>
+    <message>
+        <source>Import dropper lengths…</source>
+        <translation>Importar longitudes de péndola…</translation>
+    </message>
+    <message>
+        <source>Reads installed or measured dropper lengths (a CSV file with the columns span, dropper and length_m, or a schedule written here) as the droppers&apos; lengths as cut; the line is then hung as built. One undo step; a file with a bad row changes nothing and names the row.</source>
+        <translation>Lee longitudes de péndola instaladas o medidas (un archivo CSV con las columnas span, dropper y length_m, o un despiece escrito aquí) como las longitudes de corte de las péndolas; la línea se cuelga entonces como construida. Un solo paso de deshacer; un archivo con una fila errónea no cambia nada y nombra la fila.</translation>
+    </message>
+    <message>
+        <source>Import height profile…</source>
+        <translation>Importar perfil de alturas…</translation>
+    </message>
+    <message>
+        <source>Reads a measured contact-wire height profile (a CSV file with the columns position_m and height_m, as a measuring car gives it) as the line&apos;s designed geometry: every dropper&apos;s designed height becomes the profile there. One undo step; a file with a bad row changes nothing and names the row.</source>
+        <translation>Lee un perfil medido de alturas del hilo de contacto (un archivo CSV con las columnas position_m y height_m, como lo da un coche de medida) como la geometría de proyecto de la línea: la altura de proyecto de cada péndola pasa a ser la del perfil allí. Un solo paso de deshacer; un archivo con una fila errónea no cambia nada y nombra la fila.</translation>
+    </message>
+    <message>
         <source>Not computed yet: press Compute statics.</source>
         <translation>Aún sin calcular: pulse Calcular la estática.</translation>
     </message>
@@ -5114,6 +5168,14 @@ rigidez [N/m]</translation>
         <translation>calculada − proyecto [mm]</translation>
     </message>
     <message>
+        <source>length as cut</source>
+        <translation>longitud de corte</translation>
+    </message>
+    <message>
+        <source>slack [mm]</source>
+        <translation>holgura [mm]</translation>
+    </message>
+    <message>
         <source>Every dropper: its unstretched (cutting) length, its length in the static state, its tension (preload), the designed contact-wire height there and how far the assembled model lands from it.</source>
         <translation>Cada péndola: su longitud sin estirar (de corte), su longitud en estado estático, su tracción (precarga), la altura de proyecto del hilo de contacto en ella y cuánto se aparta de ella el modelo montado.</translation>
     </message>
@@ -5130,6 +5192,38 @@ rigidez [N/m]</translation>
         <translation>elasticidad [mm/N]</translation>
     </message>
     <message>
+        <source>hung − designed height [mm]</source>
+        <translation>altura colgada − de proyecto [mm]</translation>
+    </message>
+    <message>
+        <source>Export dropper schedule</source>
+        <translation>Exportar el despiece de péndolas</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Archivos CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export schedule</source>
+        <translation>Exportar despiece</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>Archivos CSV (*.csv);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Nothing was imported:</source>
+        <translation>No se importó nada:</translation>
+    </message>
+    <message>
+        <source>Import dropper lengths</source>
+        <translation>Importar longitudes de péndola</translation>
+    </message>
+    <message>
+        <source>Import height profile</source>
+        <translation>Importar perfil de alturas</translation>
+    </message>
+    <message>
         <source>The line or the element length has changed since these statics were computed: press Compute statics again.</source>
         <translation>La línea o la longitud de elemento han cambiado desde que se calculó esta estática: pulse de nuevo Calcular la estática.</translation>
     </message>
@@ -5142,10 +5236,6 @@ rigidez [N/m]</translation>
         <translation>No se puede calcular la estática: %1</translation>
     </message>
     <message>
-        <source>Computed in %1 s: %2 unknowns, %3; the solved contact wire is within %4 mm of its designed height at every dropper. Elasticity of span %5: %6 mm/N at its start support, %7 mm/N at mid-span, %8 to %9 mm/N, non-uniformity %10 %.</source>
-        <translation>Calculado en %1 s: %2 incógnitas, %3; el hilo de contacto calculado queda a menos de %4 mm de su altura de proyecto en cada péndola. Elasticidad del vano %5: %6 mm/N en su apoyo inicial, %7 mm/N en el centro, de %8 a %9 mm/N, falta de uniformidad %10 %.</translation>
-    </message>
-    <message>
         <source>%1 droppers, of which %2 stitch droppers</source>
         <translation>%1 péndolas, de ellas %2 péndolas de la Y</translation>
     </message>
@@ -5154,12 +5244,44 @@ rigidez [N/m]</translation>
         <translation>%1 péndolas</translation>
     </message>
     <message>
+        <source>Elasticity of span %1: %2 mm/N at its start support, %3 mm/N at mid-span, %4 to %5 mm/N, non-uniformity %6 %.</source>
+        <translation>Elasticidad del vano %1: %2 mm/N en su apoyo inicial, %3 mm/N en el centro, de %4 a %5 mm/N, falta de uniformidad %6 %.</translation>
+    </message>
+    <message>
+        <source>Computed in %1 s: %2 unknowns, %3; the solved contact wire is within %4 mm of its designed height at every dropper. %5</source>
+        <translation>Calculado en %1 s: %2 incógnitas, %3; el hilo de contacto calculado queda a menos de %4 mm de su altura de proyecto en cada péndola. %5</translation>
+    </message>
+    <message>
+        <source>Computed in %1 s: %2 unknowns, %3, hung as built from the droppers&apos; lengths as cut; the contact wire lies up to %4 mm from its designed height. %5 %6</source>
+        <translation>Calculado en %1 s: %2 incógnitas, %3, colgada como construida a partir de las longitudes de corte de las péndolas; el hilo de contacto queda hasta a %4 mm de su altura de proyecto. %5 %6</translation>
+    </message>
+    <message>
+        <source>No dropper is slack.</source>
+        <translation>Ninguna péndola está floja.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n dropper(s) slack in the static state (largest slack %1 mm): they carry nothing until the wire rises.</source>
+        <translation><numerusform>%n péndola floja en el estado estático (holgura máxima %1 mm): no soporta nada hasta que el hilo sube.</numerusform><numerusform>%n péndolas flojas en el estado estático (holgura máxima %1 mm): no soportan nada hasta que el hilo sube.</numerusform></translation>
+    </message>
+    <message>
+        <source>hung − designed [mm]</source>
+        <translation>colgada − proyecto [mm]</translation>
+    </message>
+    <message>
         <source>stitch %1, support %2</source>
         <translation>Y %1, apoyo %2</translation>
     </message>
     <message>
         <source>Stitch dropper %1 of the stitch wire at support %2: it hangs from the stitch wire, not from the messenger.</source>
         <translation>Péndola %1 de la péndola en Y del apoyo %2: cuelga de la péndola en Y, no del sustentador.</translation>
+    </message>
+    <message>
+        <source>given</source>
+        <translation>dada</translation>
+    </message>
+    <message>
+        <source>Slack in the static state: this dropper, as cut, is %1 mm longer than the distance between its clamps and carries nothing.</source>
+        <translation>Floja en el estado estático: esta péndola, tal como se cortó, es %1 mm más larga que la distancia entre sus grapas y no soporta nada.</translation>
     </message>
     <message>
         <source>static contact wire (solved), span %1</source>
@@ -5184,6 +5306,34 @@ rigidez [N/m]</translation>
     <message>
         <source>span %1, small force</source>
         <translation>vano %1, fuerza pequeña</translation>
+    </message>
+    <message>
+        <source>catenary %1, at its droppers</source>
+        <translation>catenaria %1, en sus péndolas</translation>
+    </message>
+    <message>
+        <source>contact wire at the droppers</source>
+        <translation>hilo de contacto en las péndolas</translation>
+    </message>
+    <message>
+        <source>slack dropper</source>
+        <translation>péndola floja</translation>
+    </message>
+    <message>
+        <source>There is no schedule to export: compute the statics of the case first.</source>
+        <translation>No hay despiece que exportar: calcule primero la estática del caso.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Dropper schedule of %n dropper(s) written to %1.</source>
+        <translation><numerusform>Despiece de %n péndola escrito en %1.</numerusform><numerusform>Despiece de %n péndolas escrito en %1.</numerusform></translation>
+    </message>
+    <message>
+        <source>Dropper lengths as cut read from %1: the line is hung as built; press Compute statics to see it.</source>
+        <translation>Longitudes de corte leídas de %1: la línea se cuelga como construida; pulse Calcular estática para verla.</translation>
+    </message>
+    <message>
+        <source>Contact-wire height profile read from %1 as the line&apos;s designed geometry; press Compute statics to see it.</source>
+        <translation>Perfil de alturas del hilo de contacto leído de %1 como geometría de proyecto de la línea; pulse Calcular estática para verla.</translation>
     </message>
 </context>
 <context>

@@ -26,19 +26,24 @@ DropperEditor::DropperEditor(QWidget* parent) : QWidget(parent) {
     m_table->setObjectName("dropperTable");
     m_table->setHorizontalHeaderLabels({tr("position\n[m]"), tr("type"),
                                         tr("designed contact\nwire height [m]"),
-                                        tr("pre-sag\n[mm]")});
+                                        tr("pre-sag\n[mm]"), tr("as cut\n[m]")});
     const QStringList tips = {
         tr("Distance of the dropper from the span's start support, m."),
         tr("Dropper type, from the catalogue."),
         tr("Designed contact-wire height at this dropper, m (optional; wins over the pre-sag)."),
         tr("Contact-wire pre-sag at this dropper below the line between the supports, mm "
            "(optional; data sheets give e.g. 0/24/41/52/55/52/41/24/0 mm). Blank: the span's "
-           "pre-sag parabola.")};
+           "pre-sag parabola."),
+        tr("The dropper's unstretched length as cut or installed, m (optional; the line as "
+           "built). When given it wins over the designed height: the dropper has this length and "
+           "the wire hangs where the equilibrium puts it (the Statics page shows where). Blank: "
+           "the length the design statics compute.")};
     for (int c = 0; c < ColumnCount; ++c)
         m_table->horizontalHeaderItem(c)->setToolTip(tips[c]);
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_table->horizontalHeader()->setSectionResizeMode(Position, QHeaderView::ResizeToContents);
     m_table->horizontalHeader()->setSectionResizeMode(Presag, QHeaderView::ResizeToContents);
+    m_table->horizontalHeader()->setSectionResizeMode(CutLength, QHeaderView::ResizeToContents);
     m_table->setSelectionMode(QAbstractItemView::ExtendedSelection);
     v->addWidget(m_table, 1);
     m_typeInfo = new QLabel;
@@ -182,9 +187,11 @@ void DropperEditor::fill() {
     m_table->setRowCount(n);
     for (int r = 0; r < n; ++r) {
         const Dropper& d = m_span->droppers[r];
-        const QStringList cells = {QString::number(d.position), QString(),
-                                   d.contactHeight ? QString::number(*d.contactHeight) : QString(),
-                                   d.presag ? QString::number(*d.presag * 1e3) : QString()};
+        const QStringList cells = {
+            QString::number(d.position), QString(),
+            d.contactHeight ? QString::number(*d.contactHeight) : QString(),
+            d.presag ? QString::number(*d.presag * 1e3) : QString(),
+            d.cutLength ? QString::number(*d.cutLength, 'g', 12) : QString()};
         for (int c = 0; c < ColumnCount; ++c) {
             if (c == Type || m_inputProblems.count({r, c}))
                 continue;
@@ -276,6 +283,8 @@ void DropperEditor::cellEdited(int row, int col) {
             d.contactHeight = blank ? std::nullopt : std::optional<double>(v);
         else if (col == Presag)
             d.presag = blank ? std::nullopt : std::optional<double>(v * 1e-3);
+        else if (col == CutLength)
+            d.cutLength = blank ? std::nullopt : std::optional<double>(v);
     });
     if (had)
         emit inputProblemsChanged();

@@ -1,6 +1,7 @@
 // The droppers of one span: a table (position from the span's start support [m], type from the
 // catalogue, and optionally the designed contact-wire height [m] or the contact-wire pre-sag at
-// the dropper [mm]; blank = from the span's pre-sag parabola), rows added and removed, and a
+// the dropper [mm]; blank = from the span's pre-sag parabola; and the length as cut [m], for the
+// line as built: blank = the design's computed length), rows added and removed, and a
 // generator: n droppers evenly spaced with the first and last at d from the supports, or n
 // droppers symmetric about mid-span at a given spacing.
 //
@@ -26,7 +27,7 @@ class DropperEditor : public QWidget {
     Q_OBJECT
   public:
     using Change = std::function<void(Span&)>;
-    enum Column { Position, Type, ContactHeight, Presag, ColumnCount };
+    enum Column { Position, Type, ContactHeight, Presag, CutLength, ColumnCount };
     explicit DropperEditor(QWidget* parent = nullptr);
     // Shows span `index` (0-based) of a catenary; the types offered are the catalogue's.
     void setSpan(int index, const Span* span);

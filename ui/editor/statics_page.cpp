@@ -2,10 +2,14 @@
 
 #include <qcustomplot.h>
 
+#include <QComboBox>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
@@ -18,10 +22,13 @@
 #include <stdexcept>
 #include <utility>
 
+#include "db/as_built_csv.hpp"
 #include "db/case_json.hpp"
 #include "statics/line_statics.hpp"
+#include "ui/catalogue/safe_file_dialog.hpp"
 #include "ui/editor/editor_widgets.hpp"
 #include "ui/error_text.hpp"
+#include "ui/language.hpp"
 
 namespace catenaria::ui {
 
@@ -38,12 +45,17 @@ StaticsReport computeStatics(const SimulationCase& c, int span) {
                 out.droppers.push_back(
                     {static_cast<int>(k), d.span, d.index, d.stitchSupport, d.x, dd.length,
                      dd.geometricLength, dd.preload, d.designHeight,
-                     cs.check.solvedState[fem::fullIndex(d.node, fem::Wire::Contact, false)]});
+                     cs.check.solvedState[fem::fullIndex(d.node, fem::Wire::Contact, false)],
+                     dd.slack, d.cutLength.has_value()});
                 if (d.stitchSupport >= 0)
                     ++out.stitchDroppers;
             }
             out.maxHeightError = std::max(out.maxHeightError, cs.check.maxHeightError);
+            out.slackDroppers += cs.check.slackDroppers;
+            out.largestSlack = std::max(out.largestSlack, cs.check.largestSlack);
         }
+        out.asBuilt = usesAsBuiltStatics(c);
+        out.schedule = statics::dropperSchedule(c, st);
         const auto& first = st.catenaries.front();
         for (int n = 0; n < first.mesh->nodeCount(); ++n) {
             out.profileX.push_back(first.mesh->x(n));
@@ -75,7 +87,8 @@ bool sameStaticsInputs(const SimulationCase& a, const SimulationCase& b, bool wh
     if (wholeCase)
         return db::caseToJson(a) == db::caseToJson(b);
     if (a.catenaries.size() != b.catenaries.size() ||
-        a.solver.maxElementLength != b.solver.maxElementLength)
+        a.solver.maxElementLength != b.solver.maxElementLength ||
+        usesAsBuiltStatics(a) != usesAsBuiltStatics(b))
         return false;
     for (std::size_t k = 0; k < a.catenaries.size(); ++k)
         if (db::catenaryToJson(a.catenaries[k]) != db::catenaryToJson(b.catenaries[k]))
@@ -129,19 +142,66 @@ StaticsPage::StaticsPage(QWidget* parent) : EditorPage(parent) {
     controls->addWidget(m_span);
     controls->addStretch();
     layout->addLayout(controls);
+
+    // The line as built: which statics hang it, the schedule out, measured lengths and heights in.
+    auto* built = new QHBoxLayout;
+    built->addWidget(new QLabel(tr("Statics of the line")));
+    m_mode = new QComboBox;
+    m_mode->setObjectName("staticsMode");
+    m_mode->addItem(tr("automatic: as built when lengths as cut are given"),
+                    static_cast<int>(StaticsMode::Automatic));
+    m_mode->addItem(tr("design: dropper lengths from the drawing"),
+                    static_cast<int>(StaticsMode::Design));
+    m_mode->addItem(tr("as built: droppers of the lengths as cut"),
+                    static_cast<int>(StaticsMode::AsBuilt));
+    m_mode->setToolTip(
+        tr("Design: every dropper's length is computed so that the contact wire sits at its "
+           "designed height. As built: the droppers have the lengths they were cut to (the "
+           "dropper table's \"as cut\" column, or the design's length where none is given) and "
+           "the wire hangs where the equilibrium puts it; a dropper too long for where it hangs "
+           "is slack and carries nothing. Automatic: as built as soon as one length as cut is "
+           "given."));
+    built->addWidget(m_mode);
+    m_export = new QPushButton(tr("Export schedule…"));
+    m_export->setObjectName("exportSchedule");
+    m_export->setToolTip(
+        tr("Writes the dropper schedule of the statics shown as a CSV file: per catenary, span "
+           "and dropper its position, type, unstretched length (to the millimetre for cutting), "
+           "clamp-to-clamp length, designed contact-wire height and static force; stitch "
+           "droppers named by their support."));
+    built->addWidget(m_export);
+    m_importLengths = new QPushButton(tr("Import dropper lengths…"));
+    m_importLengths->setObjectName("importCutLengths");
+    m_importLengths->setToolTip(
+        tr("Reads installed or measured dropper lengths (a CSV file with the columns span, "
+           "dropper and length_m, or a schedule written here) as the droppers' lengths as cut; "
+           "the line is then hung as built. One undo step; a file with a bad row changes "
+           "nothing and names the row."));
+    built->addWidget(m_importLengths);
+    m_importProfile = new QPushButton(tr("Import height profile…"));
+    m_importProfile->setObjectName("importHeightProfile");
+    m_importProfile->setToolTip(
+        tr("Reads a measured contact-wire height profile (a CSV file with the columns "
+           "position_m and height_m, as a measuring car gives it) as the line's designed "
+           "geometry: every dropper's designed height becomes the profile there. One undo step; "
+           "a file with a bad row changes nothing and names the row."));
+    built->addWidget(m_importProfile);
+    built->addStretch();
+    layout->addLayout(built);
     m_summary = new QLabel(tr("Not computed yet: press Compute statics."));
     m_summary->setObjectName("staticsSummary");
     m_summary->setWordWrap(true);
     layout->addWidget(m_summary);
 
     auto* split = new QSplitter(Qt::Horizontal);
-    m_table = new QTableWidget(0, 9);
+    m_table = new QTableWidget(0, 11);
     m_table->setObjectName("staticsTable");
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setHorizontalHeaderLabels({tr("catenary"), tr("span"), tr("dropper"),
                                         tr("position [m]"), tr("unstretched length [m]"),
                                         tr("static length [m]"), tr("preload [N]"),
-                                        tr("designed height [m]"), tr("solved − designed [mm]")});
+                                        tr("designed height [m]"), tr("solved − designed [mm]"),
+                                        tr("length as cut"), tr("slack [mm]")});
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table->verticalHeader()->hide();
     m_table->setToolTip(
@@ -160,6 +220,8 @@ StaticsPage::StaticsPage(QWidget* parent) : EditorPage(parent) {
     pv->addWidget(m_heights);
     pv->addWidget(m_droppers);
     pv->addWidget(m_elasticity);
+    m_deviation = makePlot("staticsDeviationPlot", tr("hung − designed height [mm]"));
+    pv->addWidget(m_deviation);
     split->addWidget(plots);
     split->setStretchFactor(0, 1);
     split->setStretchFactor(1, 1);
@@ -167,6 +229,40 @@ StaticsPage::StaticsPage(QWidget* parent) : EditorPage(parent) {
     layout->addWidget(split, 1);
 
     connect(m_compute, &QPushButton::clicked, this, &StaticsPage::compute);
+    connect(m_mode, &QComboBox::activated, this, [this](int index) {
+        const auto mode = static_cast<StaticsMode>(m_mode->itemData(index).toInt());
+        if (mode != m_case.statics)
+            edit([mode](SimulationCase& c) { c.statics = mode; });
+    });
+    connect(m_export, &QPushButton::clicked, this, [this] {
+        const QString name = QString::fromStdString(m_computed.name).isEmpty()
+                                 ? QStringLiteral("dropper-schedule.csv")
+                                 : QString::fromStdString(m_computed.name) + "-schedule.csv";
+        const QString path =
+            safeSaveFileName(this, tr("Export dropper schedule"), name, tr("CSV files (*.csv)"));
+        if (path.isEmpty())
+            return;
+        QString message;
+        if (!exportSchedule(path, &message))
+            QMessageBox::warning(this, tr("Export schedule"), message);
+        else
+            emit notice(message);
+    });
+    const auto importWith = [this](QPushButton* button, const QString& caption,
+                                   QStringList (StaticsPage::*import)(const QString&)) {
+        connect(button, &QPushButton::clicked, this, [this, caption, import] {
+            const QString path =
+                safeOpenFileName(this, caption, QString(), tr("CSV files (*.csv);;All files (*)"));
+            if (path.isEmpty())
+                return;
+            const QStringList errors = (this->*import)(path);
+            if (!errors.isEmpty())
+                QMessageBox::warning(this, caption,
+                                     tr("Nothing was imported:") + "\n" + errors.join("\n"));
+        });
+    };
+    importWith(m_importLengths, tr("Import dropper lengths"), &StaticsPage::importCutLengths);
+    importWith(m_importProfile, tr("Import height profile"), &StaticsPage::importHeightProfile);
     connect(&m_watcher, &QFutureWatcher<StaticsReport>::finished, this, [this] {
         m_compute->setEnabled(true);
         if (std::exchange(m_discard, false))
@@ -182,6 +278,10 @@ StaticsPage::~StaticsPage() {
 
 void StaticsPage::setCase(const SimulationCase& c) {
     m_case = c;
+    {
+        const QSignalBlocker blockMode(m_mode);
+        m_mode->setCurrentIndex(m_mode->findData(static_cast<int>(c.statics)));
+    }
     const int spans =
         c.catenaries.empty() ? 1 : std::max<int>(1, static_cast<int>(c.catenaries[0].spans.size()));
     const QSignalBlocker block(m_span);
@@ -207,6 +307,7 @@ void StaticsPage::setCase(const SimulationCase& c) {
         m_summary->setText(m_computedSummary);
         m_summary->setStyleSheet(m_computedStyle);
     }
+    updateActions();
 }
 
 void StaticsPage::clear() {
@@ -215,12 +316,13 @@ void StaticsPage::clear() {
     m_report = StaticsReport{};
     m_stale = false;
     m_table->setRowCount(0);
-    for (QCustomPlot* p : {m_heights, m_droppers, m_elasticity}) {
+    for (QCustomPlot* p : {m_heights, m_droppers, m_elasticity, m_deviation}) {
         p->clearGraphs();
         p->replot();
     }
     m_summary->setText(tr("Not computed yet: press Compute statics."));
     m_summary->setStyleSheet(QString());
+    updateActions();
     const QSignalBlocker block(m_span);
     m_span->setRange(1, 1);  // the next case sets a central span
     m_span->setValue(1);
@@ -244,7 +346,7 @@ void StaticsPage::compute() {
 void StaticsPage::display(const StaticsReport& r) {
     m_report = r;
     m_stale = false;
-    for (QCustomPlot* p : {m_heights, m_droppers, m_elasticity}) {
+    for (QCustomPlot* p : {m_heights, m_droppers, m_elasticity, m_deviation}) {
         p->clearGraphs();
         p->replot();
     }
@@ -257,23 +359,44 @@ void StaticsPage::display(const StaticsReport& r) {
         return;
     }
     const auto& e = r.elasticity;
-    m_summary->setText(
-        tr("Computed in %1 s: %2 unknowns, %3; the solved contact wire is within "
-           "%4 mm of its designed height at every dropper. Elasticity of span %5: %6 mm/N at "
-           "its start support, %7 mm/N at mid-span, %8 to %9 mm/N, non-uniformity %10 %.")
-            .arg(r.seconds, 0, 'f', 3)
-            .arg(r.dofs)
-            .arg(r.stitchDroppers > 0 ? tr("%1 droppers, of which %2 stitch droppers")
-                                            .arg(r.droppers.size())
-                                            .arg(r.stitchDroppers)
-                                      : tr("%1 droppers").arg(r.droppers.size()))
-            .arg(std::max(r.maxHeightError * 1e3, 0.001), 0, 'f', 3)
+    const QString droppers = r.stitchDroppers > 0 ? tr("%1 droppers, of which %2 stitch droppers")
+                                                        .arg(r.droppers.size())
+                                                        .arg(r.stitchDroppers)
+                                                  : tr("%1 droppers").arg(r.droppers.size());
+    const QString elasticity =
+        tr("Elasticity of span %1: %2 mm/N at its start support, %3 mm/N at mid-span, %4 to %5 "
+           "mm/N, non-uniformity %6 %.")
             .arg(r.elasticitySpan + 1)
             .arg(e.atSupport * 1e3, 0, 'f', 3)
             .arg(e.atMidspan * 1e3, 0, 'f', 3)
             .arg(e.min * 1e3, 0, 'f', 3)
             .arg(e.max * 1e3, 0, 'f', 3)
-            .arg(e.nonuniformity() * 100.0, 0, 'f', 1));
+            .arg(e.nonuniformity() * 100.0, 0, 'f', 1);
+    if (!r.asBuilt)
+        m_summary->setText(tr("Computed in %1 s: %2 unknowns, %3; the solved contact wire is "
+                              "within %4 mm of its designed height at every dropper. %5")
+                               .arg(r.seconds, 0, 'f', 3)
+                               .arg(r.dofs)
+                               .arg(droppers)
+                               .arg(std::max(r.maxHeightError * 1e3, 0.001), 0, 'f', 3)
+                               .arg(elasticity));
+    else  // hung as built: the deviation from the drawing is the point, not an error
+        m_summary->setText(
+            tr("Computed in %1 s: %2 unknowns, %3, hung as built from the droppers' lengths as "
+               "cut; the contact wire lies up to %4 mm from its designed height. %5 %6")
+                .arg(r.seconds, 0, 'f', 3)
+                .arg(r.dofs)
+                .arg(droppers)
+                .arg(localNumber(r.maxHeightError * 1e3, 1))
+                .arg(r.slackDroppers == 0
+                         ? tr("No dropper is slack.")
+                         : tr("%n dropper(s) slack in the static state (largest slack %1 mm): "
+                              "they carry nothing until the wire rises.",
+                              nullptr, r.slackDroppers)
+                               .arg(localNumber(r.largestSlack * 1e3, 1)))
+                .arg(elasticity));
+    m_table->horizontalHeaderItem(8)->setText(r.asBuilt ? tr("hung − designed [mm]")
+                                                        : tr("solved − designed [mm]"));
     m_summary->setStyleSheet(QString());
     m_computedSummary = m_summary->text();
     m_computedStyle = QString();
@@ -302,6 +425,18 @@ void StaticsPage::display(const StaticsReport& r) {
         m_table->setItem(i, 7, number(d.designHeight, 3));
         const double diffMm = (d.solvedHeight - d.designHeight) * 1e3;
         m_table->setItem(i, 8, number(std::abs(diffMm) < 5e-4 ? 0.0 : diffMm, 3));
+        m_table->setItem(i, 9, new QTableWidgetItem(d.cutGiven ? tr("given") : QString()));
+        auto* slack = number(d.slack * 1e3, 1);
+        if (d.slack > 0.0) {
+            slack->setForeground(QColor(176, 0, 32));
+            slack->setToolTip(tr("Slack in the static state: this dropper, as cut, is %1 mm "
+                                 "longer than the distance between its clamps and carries "
+                                 "nothing.")
+                                  .arg(localNumber(d.slack * 1e3, 1)));
+        } else {
+            slack->setText(QString());
+        }
+        m_table->setItem(i, 10, slack);
     }
 
     // Heights: the static contact wire of catenary 1 (line) and the designed heights at its
@@ -378,8 +513,94 @@ void StaticsPage::display(const StaticsReport& r) {
     m_elasticity->rescaleAxes();
     m_elasticity->yAxis->setRangeLower(0.0);
     m_elasticity->yAxis->setRangeUpper(m_elasticity->yAxis->range().upper * 1.35);
-    for (QCustomPlot* p : {m_heights, m_droppers, m_elasticity})
+    plotDeviation(r);
+    for (QCustomPlot* p : {m_heights, m_droppers, m_elasticity, m_deviation})
         p->replot();
+    updateActions();
+}
+
+void StaticsPage::plotDeviation(const StaticsReport& r) {
+    // The hung line against its drawing at every dropper of every catenary, the slack ones
+    // marked: what the installers' errors (or a measured line) make of the design.
+    const QColor colours[2] = {QColor(31, 119, 180), QColor(44, 160, 44)};
+    int catenaries = 0;
+    for (const auto& d : r.droppers)
+        catenaries = std::max(catenaries, d.catenary + 1);
+    QVector<double> sx, sy;
+    for (int k = 0; k < catenaries; ++k) {
+        QVector<double> x, y;
+        for (const auto& d : r.droppers)
+            if (d.catenary == k) {
+                x << d.x;
+                y << (d.solvedHeight - d.designHeight) * 1e3;
+                if (d.slack > 0.0)
+                    sx << d.x, sy << y.back();
+            }
+        auto* g = m_deviation->addGraph();
+        g->setName(catenaries > 1 ? tr("catenary %1, at its droppers").arg(k + 1)
+                                  : tr("contact wire at the droppers"));
+        g->setPen(QPen(colours[k % 2], 1.5));
+        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, colours[k % 2], 4));
+        g->setData(x, y, true);
+    }
+    if (!sx.isEmpty()) {
+        auto* g = m_deviation->addGraph();
+        g->setName(tr("slack dropper"));
+        g->setLineStyle(QCPGraph::lsNone);
+        g->setScatterStyle(
+            QCPScatterStyle(QCPScatterStyle::ssCross, QPen(QColor(176, 0, 32), 2), Qt::NoBrush, 9));
+        g->setData(sx, sy, true);
+    }
+    m_deviation->rescaleAxes();
+    const QCPRange yr = m_deviation->yAxis->range();
+    const double half = std::max(1.0, 0.6 * std::max(std::abs(yr.lower), std::abs(yr.upper)));
+    m_deviation->yAxis->setRange(-half, 1.6 * half);
+}
+
+void StaticsPage::updateActions() {
+    // The schedule is that of the statics shown: only while they are the case's.
+    m_export->setEnabled(m_report.error.isEmpty() && !m_report.schedule.empty() && !m_stale);
+}
+
+bool StaticsPage::exportSchedule(const QString& path, QString* message) {
+    if (m_report.schedule.empty() || !m_report.error.isEmpty() || m_stale) {
+        *message = tr("There is no schedule to export: compute the statics of the case first.");
+        return false;
+    }
+    if (!db::writeScheduleCsv(path, m_report.schedule, message))
+        return false;
+    *message = tr("Dropper schedule of %n dropper(s) written to %1.", nullptr,
+                  static_cast<int>(m_report.schedule.size()))
+                   .arg(QFileInfo(path).fileName());
+    return true;
+}
+
+QStringList StaticsPage::importCutLengths(const QString& path) {
+    SimulationCase c = m_case;
+    const QStringList errors =
+        db::applyCutLengths(c, db::readCutLengths(path), QFileInfo(path).fileName());
+    if (!errors.isEmpty())
+        return errors;
+    const std::vector<Catenary> catenaries = c.catenaries;
+    edit([catenaries](SimulationCase& x) { x.catenaries = catenaries; });
+    emit notice(tr("Dropper lengths as cut read from %1: the line is hung as built; press "
+                   "Compute statics to see it.")
+                    .arg(QFileInfo(path).fileName()));
+    return {};
+}
+
+QStringList StaticsPage::importHeightProfile(const QString& path) {
+    SimulationCase c = m_case;
+    const QStringList errors =
+        db::applyHeightProfile(c, db::readHeightProfile(path), QFileInfo(path).fileName());
+    if (!errors.isEmpty())
+        return errors;
+    const std::vector<Catenary> catenaries = c.catenaries;
+    edit([catenaries](SimulationCase& x) { x.catenaries = catenaries; });
+    emit notice(tr("Contact-wire height profile read from %1 as the line's designed geometry; "
+                   "press Compute statics to see it.")
+                    .arg(QFileInfo(path).fileName()));
+    return {};
 }
 
 }  // namespace catenaria::ui

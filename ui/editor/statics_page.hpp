@@ -7,6 +7,13 @@
 // Stitch droppers (core/model/stitch_wire.hpp) are rows of the table like the span's droppers,
 // named "stitch k, support n", and drawn in their own colour on the dropper plot.
 //
+// The line as built (issue 23, docs/case-format.md): the statics the line is hung by (a combo
+// box: automatic, design, as built), the dropper schedule exported as CSV, installed or measured
+// dropper lengths imported as cut lengths and a measured contact-wire height profile as the
+// line's geometry — each import one undo step, refused whole with its bad rows named; the
+// deviation of the hung line from its drawing along the whole line (a fourth plot) and the
+// droppers slack in the static state (table and summary).
+//
 // Computed on request (the Compute button) in a worker thread (QtConcurrent + QFutureWatcher)
 // from a copy of the case taken on the GUI thread; the page shows the case it computed, and
 // says so when the line or the mesh (what the statics use) has changed since. Errors of the case
@@ -14,7 +21,9 @@
 //
 // Object names for tests: "computeStatics" (button), "staticsSpan" (spin box, 1-based span of
 // catenary 1), "staticsSummary" (label), "staticsTable", "staticsHeightPlot",
-// "staticsDropperPlot", "staticsElasticityPlot". Signal computed() after each computation.
+// "staticsDropperPlot", "staticsElasticityPlot", "staticsDeviationPlot", "staticsMode" (combo
+// box), "exportSchedule", "importCutLengths", "importHeightProfile" (buttons). Signal computed()
+// after each computation.
 #pragma once
 
 #include <QFutureWatcher>
@@ -23,9 +32,11 @@
 #include <vector>
 
 #include "model/simulation_case.hpp"
+#include "statics/dropper_schedule.hpp"
 #include "statics/elasticity.hpp"
 #include "ui/editor/editor_page.hpp"
 
+class QComboBox;
 class QCustomPlot;
 class QLabel;
 class QPushButton;
@@ -45,6 +56,8 @@ struct StaticsReport {
         double preload = 0.0;       // N
         double designHeight = 0.0;  // m, designed contact-wire height
         double solvedHeight = 0.0;  // m, solved by the assembled model
+        double slack = 0.0;         // m, as built: slack of a dropper that carries nothing
+        bool cutGiven = false;      // its length as cut is given (as built)
     };
     QString error;  // one sentence when the statics could not be computed
     std::vector<DropperRow> droppers;
@@ -53,9 +66,13 @@ struct StaticsReport {
     int elasticitySpan = 0;                       // 0-based
     double spanStart = 0.0, spanEnd = 0.0;        // m, supports of that span
     int dofs = 0;
-    int stitchDroppers = 0;       // of all catenaries
-    double maxHeightError = 0.0;  // m
-    double seconds = 0.0;         // wall time of the computation
+    int stitchDroppers = 0;                      // of all catenaries
+    double maxHeightError = 0.0;                 // m (as built: the deviation from the drawing)
+    double seconds = 0.0;                        // wall time of the computation
+    bool asBuilt = false;                        // hung by the as-built statics
+    int slackDroppers = 0;                       // as built, of all catenaries
+    double largestSlack = 0.0;                   // m
+    std::vector<statics::ScheduleRow> schedule;  // the dropper schedule of the computed case
 };
 
 // Computes the report synchronously (the page calls it in a worker). `span` 0-based, of
@@ -66,8 +83,9 @@ StaticsReport computeStatics(const SimulationCase& c, int span);
 // (`wholeCase`: the same case, for statics that failed on validation of any part).
 bool sameStaticsInputs(const SimulationCase& a, const SimulationCase& b, bool wholeCase);
 
-// A read-only page: it never edits the case. The host calls load() on every change of the
-// case (CaseEditor connects its edited() signal), so the page computes what the editor holds.
+// The page edits the case only through its statics choice and its two imports (each one change,
+// one undo step). The host calls load() on every change of the case (CaseEditor connects its
+// edited() signal), so the page computes what the editor holds.
 class StaticsPage : public EditorPage {
     Q_OBJECT
   public:
@@ -84,11 +102,22 @@ class StaticsPage : public EditorPage {
     bool busy() const;
     const StaticsReport& report() const { return m_report; }
 
+    // Writes the dropper schedule of the statics shown to `path` (as the Export button does
+    // after its file dialog); false with a one-sentence message when there is none to write.
+    bool exportSchedule(const QString& path, QString* message);
+    // Reads installed / measured dropper lengths (or a height profile) and makes them the
+    // case's cut lengths (its designed geometry) in one edit; the refusals otherwise (the bad
+    // rows, by line), nothing changed.
+    QStringList importCutLengths(const QString& path);
+    QStringList importHeightProfile(const QString& path);
+
   signals:
     void computed();
 
   private:
     void display(const StaticsReport& r);
+    void plotDeviation(const StaticsReport& r);
+    void updateActions();
     SimulationCase m_case;
     SimulationCase m_computed;                   // the case the shown statics were computed from
     QString m_computedSummary, m_computedStyle;  // their summary, restored when not stale
@@ -103,6 +132,11 @@ class StaticsPage : public EditorPage {
     QCustomPlot* m_heights = nullptr;
     QCustomPlot* m_droppers = nullptr;
     QCustomPlot* m_elasticity = nullptr;
+    QCustomPlot* m_deviation = nullptr;
+    QComboBox* m_mode = nullptr;
+    QPushButton* m_export = nullptr;
+    QPushButton* m_importLengths = nullptr;
+    QPushButton* m_importProfile = nullptr;
 };
 
 }  // namespace catenaria::ui
