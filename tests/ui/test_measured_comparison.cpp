@@ -35,27 +35,7 @@ namespace {
 const QString kSynthetic =
     QString(CATENARIA_SOURCE_DIR) + "/resources/measurements/en50318-2002-250-synthetic.csv";
 
-// Runs `handle` on the next modal dialog of type D that opens while the returned timer lives
-// (polled: the warning opens inside the click that opened the file dialog).
-// Only from inside the dialog's own event loop (exec): a dialog accepted while it is still being
-// shown, before exec's loop runs, would leave that loop waiting forever.
-template <class D>
-std::unique_ptr<QTimer> onNextModal(std::function<void(D&)> handle, bool* seen) {
-    auto timer = std::make_unique<QTimer>();
-    timer->setInterval(20);
-    QTimer* t = timer.get();
-    const int base = QThread::currentThread()->loopLevel();
-    QObject::connect(t, &QTimer::timeout, [t, handle, seen, base] {
-        auto* d = qobject_cast<D*>(QApplication::activeModalWidget());
-        if (!d || !d->isVisible() || QThread::currentThread()->loopLevel() <= base)
-            return;
-        t->stop();
-        *seen = true;
-        handle(*d);
-    });
-    t->start();
-    return timer;
-}
+using test::onNextModal;
 
 // Clicks "Compare with a measurement…" and chooses `path` in its file dialog; returns the text
 // of the warning it shows (empty when none).

@@ -4,8 +4,12 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QThread>
+#include <QTimer>
 #include <QWidget>
 #include <cstdlib>
+#include <functional>
+#include <memory>
 
 namespace catenaria::test {
 
@@ -26,6 +30,28 @@ inline QString saveScreenshot(QWidget& w, const QString& name) {
     const QString path = QString(CATENARIA_SCREENSHOT_DIR) + "/" + name + ".png";
     w.grab().save(path);
     return path;
+}
+
+// Runs `handle` on the next modal dialog of type D that opens while the returned timer lives
+// (polled: a warning opens inside the click that opened a file dialog).
+// Only from inside the dialog's own event loop (exec): a dialog accepted while it is still being
+// shown, before exec's loop runs, would leave that loop waiting forever.
+template <class D>
+std::unique_ptr<QTimer> onNextModal(std::function<void(D&)> handle, bool* seen) {
+    auto timer = std::make_unique<QTimer>();
+    timer->setInterval(20);
+    QTimer* t = timer.get();
+    const int base = QThread::currentThread()->loopLevel();
+    QObject::connect(t, &QTimer::timeout, [t, handle, seen, base] {
+        auto* d = qobject_cast<D*>(QApplication::activeModalWidget());
+        if (!d || !d->isVisible() || QThread::currentThread()->loopLevel() <= base)
+            return;
+        t->stop();
+        *seen = true;
+        handle(*d);
+    });
+    t->start();
+    return timer;
 }
 
 }  // namespace catenaria::test
