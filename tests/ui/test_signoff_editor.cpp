@@ -479,4 +479,21 @@ TEST_CASE("a case is one state: New and Open start every page again; a new case 
     CHECK(w.progress()->format() == "ready");
     CHECK_FALSE(w.isModified());
     CHECK(child<QLabel>(w, "staticsSummary")->text() == "Not computed yet: press Compute statics.");
+    // Its pre-sag is given dropper by dropper: the span table says so instead of a 0.
+    auto* table = child<QTableWidget>(w, "spanTable");
+    REQUIRE(o.catenaries[0].spans[0].droppers[4].presag);
+    CHECK(o.catenaries[0].spans[0].presag == 0.0);
+    CHECK(table->item(0, 3)->text() == "per dropper");
+    CHECK(table->item(5, 3)->text() == "per dropper");
+    // Typing the same words back changes nothing; a number replaces the droppers' own.
+    showTab(w, "Line");
+    typeCell(table, 0, 3, "per dropper");
+    CHECK(w.undoStack()->count() == 0);
+    typeCell(table, 0, 3, "0.03");
+    CHECK(o.catenaries[0].spans[0].presag == 0.03);
+    CHECK_FALSE(o.catenaries[0].spans[0].droppers[4].presag);
+    CHECK(table->item(0, 3)->text() == "0.03");
+    QTest::keyClick(table, Qt::Key_Z, Qt::ControlModifier);
+    CHECK(table->item(0, 3)->text() == "per dropper");
+    CHECK(o.catenaries[0].spans[0].droppers[4].presag);
 }
