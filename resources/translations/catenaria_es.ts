@@ -3280,6 +3280,10 @@ sus resultados aparecerán aquí.</translation>
         <translation>%1 Estado estático</translation>
     </message>
     <message>
+        <source>The line is hung as built: the droppers have the lengths they were cut to (the design&apos;s computed length where none is given), tension-only, and the wires hang where the equilibrium puts them; a dropper too long for where it hangs is slack and carries nothing.</source>
+        <translation>La línea se cuelga como construida: las péndolas tienen las longitudes a las que se cortaron (la longitud calculada en el proyecto donde no se da ninguna), solo a tracción, y los hilos cuelgan donde los pone el equilibrio; una péndola demasiado larga para donde cuelga queda floja y no soporta nada.</translation>
+    </message>
+    <message>
         <source>The droppers are cut so that the contact wire hangs at its designed heights under its own weight and the wires&apos; tensions.</source>
         <translation>Las péndolas se cortan de modo que el hilo de contacto quede a sus alturas de proyecto bajo su propio peso y las tensiones de los hilos.</translation>
     </message>
@@ -3296,8 +3300,12 @@ sus resultados aparecerán aquí.</translation>
         <translation>Figura %1.%2 — %3</translation>
     </message>
     <message>
-        <source>%1.%2 Dropper lengths: %3</source>
-        <translation>%1.%2 Longitudes de las péndolas: %3</translation>
+        <source>%1.%2 Dropper schedule: %3</source>
+        <translation>%1.%2 Despiece de péndolas: %3</translation>
+    </message>
+    <message numerus="yes">
+        <source>Hung as built, the contact wire lies up to %1 mm from its designed height at the droppers; %n dropper(s) slack (largest slack %2 mm).</source>
+        <translation><numerusform>Colgado como construido, el hilo de contacto queda hasta a %1 mm de su altura de proyecto en las péndolas; %n péndola floja (holgura máxima %2 mm).</numerusform><numerusform>Colgado como construido, el hilo de contacto queda hasta a %1 mm de su altura de proyecto en las péndolas; %n péndolas flojas (holgura máxima %2 mm).</numerusform></translation>
     </message>
     <message>
         <source>Largest difference between the designed and the computed contact wire height at the droppers: %1 mm.</source>
@@ -3312,16 +3320,28 @@ sus resultados aparecerán aquí.</translation>
         <translation>posición x [m]</translation>
     </message>
     <message>
-        <source>unstretched length [m]</source>
-        <translation>longitud sin estirar [m]</translation>
+        <source>from the support [m]</source>
+        <translation>desde el apoyo [m]</translation>
     </message>
     <message>
-        <source>length under the static load [m]</source>
-        <translation>longitud bajo la carga estática [m]</translation>
+        <source>length to cut [mm]</source>
+        <translation>longitud de corte [mm]</translation>
+    </message>
+    <message>
+        <source>clamp to clamp [m]</source>
+        <translation>entre grapas [m]</translation>
     </message>
     <message>
         <source>static tension [N]</source>
         <translation>tracción estática [N]</translation>
+    </message>
+    <message>
+        <source>slack [mm]</source>
+        <translation>holgura [mm]</translation>
+    </message>
+    <message>
+        <source>designed height [m]</source>
+        <translation>altura de proyecto [m]</translation>
     </message>
     <message>
         <source>stitch %1, support %2</source>

@@ -1,10 +1,12 @@
 #include "ui/export/report_results.hpp"
-#include "ui/language.hpp"
 
 #include <QObject>
 #include <algorithm>
+#include <cmath>
 
+#include "statics/dropper_schedule.hpp"
 #include "ui/diagrams.hpp"
+#include "ui/language.hpp"
 
 namespace catenaria::ui {
 namespace {
@@ -51,9 +53,16 @@ QString caption(Diagram d, const ReportContext& ctx) {
 
 void addStaticState(ReportLayout& layout, const ReportContext& ctx, int section) {
     layout.heading(QObject::tr("%1 Static state").arg(section));
-    layout.paragraph(QObject::tr("The droppers are cut so that the contact wire hangs at its "
-                                 "designed heights under its own weight and the wires' tensions."),
-                     9);
+    const bool asBuilt = usesAsBuiltStatics(ctx.c);
+    layout.paragraph(
+        asBuilt ? QObject::tr("The line is hung as built: the droppers have the lengths they were "
+                              "cut to (the design's computed length where none is given), "
+                              "tension-only, and the wires hang where the equilibrium puts them; "
+                              "a dropper too long for where it hangs is slack and carries nothing.")
+                : QObject::tr("The droppers are cut so that the contact wire hangs at its "
+                              "designed heights under its own weight and the wires' tensions."),
+        9);
+    const std::vector<statics::ScheduleRow> schedule = statics::dropperSchedule(ctx.c, ctx.statics);
     int sub = 1;
     for (std::size_t i = 0; i < ctx.statics.catenaries.size(); ++i) {
         const auto& cs = ctx.statics.catenaries[i];
@@ -82,37 +91,50 @@ void addStaticState(ReportLayout& layout, const ReportContext& ctx, int section)
                               .arg(i + 1)
                               .arg(ctx.figures.elasticity[static_cast<int>(i)].caption));
         }
-        layout.heading(QObject::tr("%1.%2 Dropper lengths: %3")
+        layout.heading(QObject::tr("%1.%2 Dropper schedule: %3")
                            .arg(section)
                            .arg(sub++)
                            .arg(QString::fromStdString(cat.name)),
                        2);
-        layout.paragraph(QObject::tr("Largest difference between the designed and the computed "
-                                     "contact wire height at the droppers: %1 mm.")
-                             .arg(localNumber(cs.check.maxHeightError * 1e3, 2)),
-                         9);
+        layout.paragraph(
+            asBuilt ? QObject::tr("Hung as built, the contact wire lies up to %1 mm from its "
+                                  "designed height at the droppers; %n dropper(s) slack (largest "
+                                  "slack %2 mm).",
+                                  nullptr, cs.check.slackDroppers)
+                          .arg(localNumber(cs.check.maxHeightError * 1e3, 1))
+                          .arg(localNumber(cs.check.largestSlack * 1e3, 1))
+                    : QObject::tr("Largest difference between the designed and the computed "
+                                  "contact wire height at the droppers: %1 mm.")
+                          .arg(localNumber(cs.check.maxHeightError * 1e3, 2)),
+            9);
         ReportTable t;
-        t.header = QStringList{QObject::tr("span"),
-                               QObject::tr("dropper"),
-                               QObject::tr("position x [m]"),
-                               QObject::tr("unstretched length [m]"),
-                               QObject::tr("length under the static load [m]"),
-                               QObject::tr("static tension [N]")};
-        t.rightAligned = {0, 1, 2, 3, 4, 5};
-        for (std::size_t d = 0; d < cs.design.droppers.size(); ++d) {
-            const auto& md = cs.mesh->droppers()[d];
-            const auto& dd = cs.design.droppers[d];
+        t.header =
+            QStringList{QObject::tr("span"),
+                        QObject::tr("dropper"),
+                        QObject::tr("position x [m]"),
+                        QObject::tr("from the support [m]"),
+                        QObject::tr("length to cut [mm]"),
+                        QObject::tr("clamp to clamp [m]"),
+                        QObject::tr("static tension [N]"),
+                        asBuilt ? QObject::tr("slack [mm]") : QObject::tr("designed height [m]")};
+        t.rightAligned = {0, 1, 2, 3, 4, 5, 6, 7};
+        for (const statics::ScheduleRow& row : schedule) {
+            if (row.catenary != static_cast<int>(i))
+                continue;
             // A stitch dropper is numbered on its stitch wire, not among the span's droppers.
-            const bool stitch = md.stitchSupport >= 0;
-            t.rows << QStringList{QString::number(md.span + 1),
+            const bool stitch = row.stitchSupport >= 0;
+            t.rows << QStringList{QString::number(row.span + 1),
                                   stitch ? QObject::tr("stitch %1, support %2")
-                                               .arg(md.index + 1)
-                                               .arg(md.stitchSupport + 1)
-                                         : QString::number(md.index + 1),
-                                  n(md.x, 2),
-                                  n(dd.length, 4),
-                                  n(dd.geometricLength, 4),
-                                  n(dd.preload, 1)};
+                                               .arg(row.dropper + 1)
+                                               .arg(row.stitchSupport + 1)
+                                         : QString::number(row.dropper + 1),
+                                  n(row.trackPosition, 2),
+                                  n(row.fromSupport, 2),
+                                  QString::number(std::lround(row.unstretchedLength * 1e3)),
+                                  n(row.clampToClamp, 3),
+                                  n(row.staticForce, 1),
+                                  asBuilt ? (row.slack > 0.0 ? n(row.slack * 1e3, 1) : QString())
+                                          : n(row.designedHeight, 3)};
         }
         layout.table(t);
     }
