@@ -938,8 +938,8 @@
         <translation>%1: el intervalo de trabajo debe cumplir alpha_max &gt; alpha_min.</translation>
     </message>
     <message>
-        <source>catenary %1, span %2, dropper %3: both a designed height and a pre-sag are given; the height %4 m is used.</source>
-        <translation>catenaria %1, vano %2, péndola %3: se dan a la vez una altura de proyecto y una flecha previa; se usa la altura %4 m.</translation>
+        <source>catenary %1, span %2, dropper %3: both a designed height and a pre-sag are given; the height %4 m is used; clear one of the two in the dropper table.</source>
+        <translation>catenaria %1, vano %2, péndola %3: se dan a la vez una altura de proyecto y una flecha previa; se usa la altura %4 m; borre una de las dos en la tabla de péndolas.</translation>
     </message>
     <message>
         <source>catenary 1, support %1: the contact wire is %2 m high outside the overlap, away from the working height %3 m.</source>
@@ -974,12 +974,12 @@
         <translation>evaluación: la frecuencia de corte del filtro debe ser positiva (es %1 Hz).</translation>
     </message>
     <message>
-        <source>evaluation: pantograph %1 (%2 m behind the first) never enters the window %3 to %4 m (it runs %5 to %6 m); it is not judged.</source>
-        <translation>evaluación: el pantógrafo %1 (%2 m detrás del primero) nunca entra en la ventana de %3 a %4 m (recorre de %5 a %6 m); no se evalúa.</translation>
+        <source>evaluation: pantograph %1 (%2 m behind the first) never enters the window %3 to %4 m (it runs %5 to %6 m); it is not judged: move the end position to %7 m or more.</source>
+        <translation>evaluación: el pantógrafo %1 (%2 m detrás del primero) nunca entra en la ventana de %3 a %4 m (recorre de %5 a %6 m); no se evalúa: lleve la posición final a %7 m o más.</translation>
     </message>
     <message>
-        <source>evaluation: the leading pantograph crosses only %1 to %2 m of the window %3 to %4 m; the statistics cover that part.</source>
-        <translation>evaluación: el pantógrafo delantero solo recorre de %1 a %2 m de la ventana de %3 a %4 m; las estadísticas cubren esa parte.</translation>
+        <source>evaluation: the leading pantograph crosses only %1 to %2 m of the window %3 to %4 m; the statistics cover that part only: move the start or the end position so that it crosses the whole window.</source>
+        <translation>evaluación: el pantógrafo delantero solo recorre de %1 a %2 m de la ventana de %3 a %4 m; las estadísticas cubren solo esa parte: mueva la posición inicial o la final para que recorra toda la ventana.</translation>
     </message>
     <message>
         <source>evaluation: the leading pantograph never enters the window %1 to %2 m on its way from %3 to %4 m (operation start and end).</source>
@@ -1046,8 +1046,12 @@
         <translation>explotación: la posición final debe quedar después de la inicial (es de %1 a %2 m).</translation>
     </message>
     <message>
-        <source>operation: speed %1 is above %2 % of the wave speed %3 of the contact wire of catenary %4 (the usual design limit): expect large uplift and contact loss.</source>
-        <translation>explotación: la velocidad %1 supera el %2 % de la velocidad de onda %3 del hilo de contacto de la catenaria %4 (el límite habitual de proyecto): espere grandes elevaciones y pérdidas de contacto.</translation>
+        <source>operation: pantograph %1 starts at %2 m, %3 m before the line begins at %4 m, and runs without a contact wire until it reaches it; start the leading pantograph at %5 m or later.</source>
+        <translation>explotación: el pantógrafo %1 empieza en %2 m, %3 m antes de que empiece la línea en %4 m, y recorre ese tramo sin hilo de contacto hasta alcanzarla; haga empezar el pantógrafo delantero en %5 m o más adelante.</translation>
+    </message>
+    <message>
+        <source>operation: speed %1 is above %2 % of the wave speed %3 of the contact wire of catenary %4 (the usual design limit): expect large uplift and contact loss; lower the speed or raise the contact-wire tension.</source>
+        <translation>explotación: la velocidad %1 supera el %2 % de la velocidad de onda %3 del hilo de contacto de la catenaria %4 (el límite habitual de proyecto): espere grandes elevaciones y pérdidas de contacto; reduzca la velocidad o aumente la tensión del hilo de contacto.</translation>
     </message>
     <message>
         <source>operation: speed %1 is at or above the wave speed √(T/ρ) = %2 of the contact wire of catenary %3; raise its tension or lower the speed.</source>
@@ -1166,8 +1170,8 @@
         <translation>cálculo: los pantógrafos recorren %1 m por paso de tiempo, más que la longitud de elemento de %2 m, así que el contacto salta elementos entre pasos; use como mucho %3 ms.</translation>
     </message>
     <message>
-        <source>solver: the run of %1 s is not a whole number of %2 ms steps; the step used is %3 ms, so that the run ends exactly at the end position.</source>
-        <translation>cálculo: la duración de %1 s no es un número entero de pasos de %2 ms; se usa un paso de %3 ms, para que el cálculo termine justo en la posición final.</translation>
+        <source>solver: the run of %1 s is not a whole number of %2 ms steps; the step used is %3 ms (%4 % off), so that the run ends exactly at the end position: choose a step that divides the run, e.g. %5 ms.</source>
+        <translation>cálculo: la duración de %1 s no es un número entero de pasos de %2 ms; se usa un paso de %3 ms (un %4 % distinto), para que el cálculo termine justo en la posición final: elija un paso que divida la duración, p. ej. %5 ms.</translation>
     </message>
     <message>
         <source>solver: the time step %1 ms gives fewer than %2 steps per period of the %3 Hz cut-off, so the evaluated band is integrated with errors of several per cent; use at most %4 ms.</source>
@@ -1279,6 +1283,12 @@ hilo de contacto [m]</translation>
 previa [mm]</translation>
     </message>
     <message>
+        <source>as cut
+[m]</source>
+        <translation>cortada
+[m]</translation>
+    </message>
+    <message>
         <source>Distance of the dropper from the span&apos;s start support, m.</source>
         <translation>Distancia de la péndola al apoyo inicial del vano, m.</translation>
     </message>
@@ -1293,6 +1303,10 @@ previa [mm]</translation>
     <message>
         <source>Contact-wire pre-sag at this dropper below the line between the supports, mm (optional; data sheets give e.g. 0/24/41/52/55/52/41/24/0 mm). Blank: the span&apos;s pre-sag parabola.</source>
         <translation>Flecha previa del hilo de contacto en esta péndola, bajo la recta entre los apoyos, mm (opcional; las fichas técnicas dan p. ej. 0/24/41/52/55/52/41/24/0 mm). En blanco: la parábola de flecha previa del vano.</translation>
+    </message>
+    <message>
+        <source>The dropper&apos;s unstretched length as cut or installed, m (optional; the line as built). When given it wins over the designed height: the dropper has this length and the wire hangs where the equilibrium puts it (the Statics page shows where). Blank: the length the design statics compute.</source>
+        <translation>Longitud sin estirar de la péndola tal como se cortó o instaló, m (opcional; la línea construida). Si se da, prevalece sobre la altura de proyecto: la péndola tiene esta longitud y el hilo cuelga donde lo pone el equilibrio (la página Estática muestra dónde). En blanco: la longitud que calcula la estática de proyecto.</translation>
     </message>
     <message>
         <source>Add a dropper</source>
@@ -1408,6 +1422,10 @@ previa [mm]</translation>
     <message>
         <source>Uplift measured at supports (numbers)</source>
         <translation>Elevación medida en los soportes (números)</translation>
+    </message>
+    <message>
+        <source>Set from the line of this new case: the window is the middle third of the line, between its nearest supports, and the uplift is measured at the supports inside it; the run on the Operation page lets every pantograph cross the whole window. They follow the line as you edit it, until you change one of them.</source>
+        <translation>Fijados a partir de la línea de este caso nuevo: la ventana es el tercio central de la línea, entre sus apoyos más cercanos, y la elevación se mide en los apoyos que quedan dentro; el recorrido de la página Explotación permite que cada pantógrafo cruce toda la ventana. Siguen a la línea mientras la edita, hasta que usted cambie alguno de ellos.</translation>
     </message>
     <message>
         <source>%1 m</source>
@@ -1783,6 +1801,22 @@ previa [mm]</translation>
         <translation>Estudio</translation>
     </message>
     <message>
+        <source>Undone: %1 The field shows the case&apos;s value again.</source>
+        <translation>Deshecho: %1 El campo vuelve a mostrar el valor del caso.</translation>
+    </message>
+    <message>
+        <source>No result of %1 yet: Run (F5) computes it.</source>
+        <translation>Aún no hay resultados de %1: Calcular (F5) los calcula.</translation>
+    </message>
+    <message>
+        <source>A run is going on: cancel it or wait for it to end before opening another case.</source>
+        <translation>Hay un cálculo en curso: cancélelo o espere a que termine antes de abrir otro caso.</translation>
+    </message>
+    <message>
+        <source>A study is going on: cancel it on the Study page or wait for it to end before opening another case.</source>
+        <translation>Hay un estudio en curso: cancélelo en la página Estudio o espere a que termine antes de abrir otro caso.</translation>
+    </message>
+    <message>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
@@ -1953,6 +1987,14 @@ previa [mm]</translation>
     <message>
         <source> (variant)</source>
         <translation> (variante)</translation>
+    </message>
+    <message>
+        <source>new case</source>
+        <translation>caso nuevo</translation>
+    </message>
+    <message>
+        <source>New case: its run range, evaluation window and uplift supports follow its line until you set them.</source>
+        <translation>Caso nuevo: su recorrido, su ventana de evaluación y sus apoyos de medida de la elevación siguen a su línea hasta que usted los fije.</translation>
     </message>
     <message>
         <source>Cannot run: %1</source>
@@ -2666,8 +2708,8 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>pantógrafo %1, masa %2</translation>
     </message>
     <message>
-        <source>uplift at the support x = %1 m</source>
-        <translation>elevación en el apoyo x = %1 m</translation>
+        <source>contact-wire uplift at support x = %1 m</source>
+        <translation>elevación del hilo de contacto en el apoyo x = %1 m</translation>
     </message>
     <message>
         <source>position along the line [m]</source>
@@ -2716,6 +2758,10 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>measured, 0–%1 Hz</source>
         <translation>medida, 0–%1 Hz</translation>
+    </message>
+    <message>
+        <source>%1: %2%5 is outside the range of this field, %3 to %4%5; it keeps %6%5.</source>
+        <translation>%1: %2%5 está fuera del intervalo de este campo, de %3 a %4%5; conserva %6%5.</translation>
     </message>
     <message>
         <source>Save the line</source>
@@ -2940,6 +2986,10 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>%1 (%2; %3 kg/m; clamps %4 kg on the contact wire, %5 kg on the messenger)</source>
         <translation>%1 (%2; %3 kg/m; grapas de %4 kg en el hilo de contacto y de %5 kg en el sustentador)</translation>
+    </message>
+    <message>
+        <source>per dropper</source>
+        <translation>por péndola</translation>
     </message>
     <message>
         <source>%1 Catenary: %2</source>
@@ -3234,6 +3284,10 @@ sus resultados aparecerán aquí.</translation>
         <translation>%1 Estado estático</translation>
     </message>
     <message>
+        <source>The line is hung as built: the droppers have the lengths they were cut to (the design&apos;s computed length where none is given), tension-only, and the wires hang where the equilibrium puts them; a dropper too long for where it hangs is slack and carries nothing.</source>
+        <translation>La línea se cuelga como construida: las péndolas tienen las longitudes a las que se cortaron (la longitud calculada en el proyecto donde no se da ninguna), solo a tracción, y los hilos cuelgan donde los pone el equilibrio; una péndola demasiado larga para donde cuelga queda floja y no soporta nada.</translation>
+    </message>
+    <message>
         <source>The droppers are cut so that the contact wire hangs at its designed heights under its own weight and the wires&apos; tensions.</source>
         <translation>Las péndolas se cortan de modo que el hilo de contacto quede a sus alturas de proyecto bajo su propio peso y las tensiones de los hilos.</translation>
     </message>
@@ -3250,8 +3304,12 @@ sus resultados aparecerán aquí.</translation>
         <translation>Figura %1.%2 — %3</translation>
     </message>
     <message>
-        <source>%1.%2 Dropper lengths: %3</source>
-        <translation>%1.%2 Longitudes de las péndolas: %3</translation>
+        <source>%1.%2 Dropper schedule: %3</source>
+        <translation>%1.%2 Despiece de péndolas: %3</translation>
+    </message>
+    <message numerus="yes">
+        <source>Hung as built, the contact wire lies up to %1 mm from its designed height at the droppers; %n dropper(s) slack (largest slack %2 mm).</source>
+        <translation><numerusform>Colgado como construido, el hilo de contacto queda hasta a %1 mm de su altura de proyecto en las péndolas; %n péndola floja (holgura máxima %2 mm).</numerusform><numerusform>Colgado como construido, el hilo de contacto queda hasta a %1 mm de su altura de proyecto en las péndolas; %n péndolas flojas (holgura máxima %2 mm).</numerusform></translation>
     </message>
     <message>
         <source>Largest difference between the designed and the computed contact wire height at the droppers: %1 mm.</source>
@@ -3266,16 +3324,28 @@ sus resultados aparecerán aquí.</translation>
         <translation>posición x [m]</translation>
     </message>
     <message>
-        <source>unstretched length [m]</source>
-        <translation>longitud sin estirar [m]</translation>
+        <source>from the support [m]</source>
+        <translation>desde el apoyo [m]</translation>
     </message>
     <message>
-        <source>length under the static load [m]</source>
-        <translation>longitud bajo la carga estática [m]</translation>
+        <source>length to cut [mm]</source>
+        <translation>longitud de corte [mm]</translation>
+    </message>
+    <message>
+        <source>clamp to clamp [m]</source>
+        <translation>entre grapas [m]</translation>
     </message>
     <message>
         <source>static tension [N]</source>
         <translation>tracción estática [N]</translation>
+    </message>
+    <message>
+        <source>slack [mm]</source>
+        <translation>holgura [mm]</translation>
+    </message>
+    <message>
+        <source>designed height [m]</source>
+        <translation>altura de proyecto [m]</translation>
     </message>
     <message>
         <source>stitch %1, support %2</source>
@@ -3474,10 +3544,6 @@ sus resultados aparecerán aquí.</translation>
         <translation>desconocido</translation>
     </message>
     <message>
-        <source>edit</source>
-        <translation>edición</translation>
-    </message>
-    <message>
         <source>mean contact force Fm [N]</source>
         <translation>fuerza de contacto media Fm [N]</translation>
     </message>
@@ -3630,6 +3696,22 @@ sus resultados aparecerán aquí.</translation>
         <translation>activada: %1 por delante, %2 por detrás, reflexión residual ε = %3 %</translation>
     </message>
     <message>
+        <source>design (dropper lengths computed from the drawing)</source>
+        <translation>de proyecto (longitudes de péndola calculadas a partir del plano)</translation>
+    </message>
+    <message>
+        <source>as built (droppers of the lengths as cut)</source>
+        <translation>tal como se construyó (péndolas de las longitudes de corte)</translation>
+    </message>
+    <message>
+        <source>as built (droppers of the lengths as cut), none slack</source>
+        <translation>tal como se construyó (péndolas de las longitudes de corte), ninguna floja</translation>
+    </message>
+    <message numerus="yes">
+        <source>as built (droppers of the lengths as cut), %n slack, largest slack %1 mm</source>
+        <translation><numerusform>tal como se construyó (péndolas de las longitudes de corte), %n floja, holgura máxima %1 mm</numerusform><numerusform>tal como se construyó (péndolas de las longitudes de corte), %n flojas, holgura máxima %1 mm</numerusform></translation>
+    </message>
+    <message>
         <source>penalty, %1 N/m</source>
         <translation>penalización, %1 N/m</translation>
     </message>
@@ -3652,6 +3734,10 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>no support</source>
         <translation>ningún apoyo</translation>
+    </message>
+    <message>
+        <source>statics of the line</source>
+        <translation>estática de la línea</translation>
     </message>
     <message>
         <source>Speed (km/h)</source>
@@ -4987,8 +5073,8 @@ rigidez [N/m]</translation>
         <translation>Altura de catenaria: sustentador sobre el hilo de contacto en el apoyo inicial, m (1,0–1,8 m).</translation>
     </message>
     <message>
-        <source>Contact-wire pre-sag at mid-span, m (0 to 1/1000 of the span; + = lower).</source>
-        <translation>Flecha previa del hilo de contacto en el centro del vano, m (de 0 a 1/1000 del vano; + = más bajo).</translation>
+        <source>Contact-wire pre-sag at mid-span, m (0 to 1/1000 of the span; + = lower); &quot;per dropper&quot; when the dropper table below gives it dropper by dropper (a number typed here replaces those).</source>
+        <translation>Flecha previa del hilo de contacto en el centro del vano, m (de 0 a 1/1000 del vano; + = más bajo); «por péndola» cuando la tabla de péndolas de abajo la da péndola a péndola (un número escrito aquí las sustituye).</translation>
     </message>
     <message>
         <source>Dropper positions from the span&apos;s start, m, comma-separated; the dropper table below edits them one by one with their types and designed heights.</source>
@@ -5009,6 +5095,10 @@ rigidez [N/m]</translation>
     <message>
         <source>One row per span. Right-click for add, insert, duplicate, repeat, delete; Ctrl+C / Ctrl+V copy and paste cells, also from a spreadsheet.</source>
         <translation>Una fila por vano. Clic derecho para añadir, insertar, duplicar, repetir, borrar; Ctrl+C / Ctrl+V copian y pegan celdas, también desde una hoja de cálculo.</translation>
+    </message>
+    <message>
+        <source>per dropper</source>
+        <translation>por péndola</translation>
     </message>
     <message>
         <source>fixed</source>
@@ -5078,6 +5168,50 @@ rigidez [N/m]</translation>
         <translation>Vano de la catenaria 1 (contando desde 1) a lo largo del cual se muestra la elasticidad estática del hilo de contacto, en mm por N de fuerza hacia arriba; lo típico es un vano central.</translation>
     </message>
     <message>
+        <source>Statics of the line</source>
+        <translation>Estática de la línea</translation>
+    </message>
+    <message>
+        <source>automatic: as built when lengths as cut are given</source>
+        <translation>automática: la de la línea construida si hay longitudes de corte</translation>
+    </message>
+    <message>
+        <source>design: dropper lengths from the drawing</source>
+        <translation>de proyecto: longitudes de péndola a partir del plano</translation>
+    </message>
+    <message>
+        <source>as built: droppers of the lengths as cut</source>
+        <translation>línea construida: péndolas de las longitudes de corte</translation>
+    </message>
+    <message>
+        <source>Design: every dropper&apos;s length is computed so that the contact wire sits at its designed height. As built: the droppers have the lengths they were cut to (the dropper table&apos;s &quot;as cut&quot; column, or the design&apos;s length where none is given) and the wire hangs where the equilibrium puts it; a dropper too long for where it hangs is slack and carries nothing. Automatic: as built as soon as one length as cut is given.</source>
+        <translation>De proyecto: la longitud de cada péndola se calcula para que el hilo de contacto quede a su altura de proyecto. Línea construida: las péndolas tienen las longitudes a las que se cortaron (la columna «cortada» de la tabla de péndolas, o la longitud de proyecto donde no se da ninguna) y el hilo cuelga donde lo pone el equilibrio; una péndola demasiado larga para donde cuelga queda floja y no soporta nada. Automática: la de la línea construida en cuanto se da una longitud de corte.</translation>
+    </message>
+    <message>
+        <source>Export schedule…</source>
+        <translation>Exportar despiece…</translation>
+    </message>
+    <message>
+        <source>Writes the dropper schedule of the statics shown as a CSV file: per catenary, span and dropper its position, type, unstretched length (to the millimetre for cutting), clamp-to-clamp length, designed contact-wire height and static force; stitch droppers named by their support.</source>
+        <translation>Escribe el despiece de péndolas de la estática mostrada en un archivo CSV: por catenaria, vano y péndola su posición, tipo, longitud sin estirar (al milímetro para el corte), longitud entre grapas, altura de proyecto del hilo de contacto y fuerza estática; las péndolas de atirantado, nombradas por su soporte.</translation>
+    </message>
+    <message>
+        <source>Import dropper lengths…</source>
+        <translation>Importar longitudes de péndola…</translation>
+    </message>
+    <message>
+        <source>Reads installed or measured dropper lengths (a CSV file with the columns span, dropper and length_m, or a schedule written here) as the droppers&apos; lengths as cut; the line is then hung as built. One undo step; a file with a bad row changes nothing and names the row.</source>
+        <translation>Lee longitudes de péndola instaladas o medidas (un archivo CSV con las columnas span, dropper y length_m, o un despiece escrito aquí) como las longitudes de corte de las péndolas; la línea se cuelga entonces como construida. Un solo paso de deshacer; un archivo con una fila errónea no cambia nada y nombra la fila.</translation>
+    </message>
+    <message>
+        <source>Import height profile…</source>
+        <translation>Importar perfil de alturas…</translation>
+    </message>
+    <message>
+        <source>Reads a measured contact-wire height profile (a CSV file with the columns position_m and height_m, as a measuring car gives it) as the line&apos;s designed geometry: every dropper&apos;s designed height becomes the profile there. One undo step; a file with a bad row changes nothing and names the row.</source>
+        <translation>Lee un perfil medido de alturas del hilo de contacto (un archivo CSV con las columnas position_m y height_m, como lo da un coche de medida) como la geometría de proyecto de la línea: la altura de proyecto de cada péndola pasa a ser la del perfil allí. Un solo paso de deshacer; un archivo con una fila errónea no cambia nada y nombra la fila.</translation>
+    </message>
+    <message>
         <source>Not computed yet: press Compute statics.</source>
         <translation>Aún sin calcular: pulse Calcular la estática.</translation>
     </message>
@@ -5118,6 +5252,14 @@ rigidez [N/m]</translation>
         <translation>calculada − proyecto [mm]</translation>
     </message>
     <message>
+        <source>length as cut</source>
+        <translation>longitud de corte</translation>
+    </message>
+    <message>
+        <source>slack [mm]</source>
+        <translation>holgura [mm]</translation>
+    </message>
+    <message>
         <source>Every dropper: its unstretched (cutting) length, its length in the static state, its tension (preload), the designed contact-wire height there and how far the assembled model lands from it.</source>
         <translation>Cada péndola: su longitud sin estirar (de corte), su longitud en estado estático, su tracción (precarga), la altura de proyecto del hilo de contacto en ella y cuánto se aparta de ella el modelo montado.</translation>
     </message>
@@ -5134,8 +5276,40 @@ rigidez [N/m]</translation>
         <translation>elasticidad [mm/N]</translation>
     </message>
     <message>
-        <source>The case has changed since these statics were computed: press Compute statics again.</source>
-        <translation>El caso ha cambiado desde que se calculó esta estática: pulse de nuevo Calcular la estática.</translation>
+        <source>hung − designed height [mm]</source>
+        <translation>altura colgada − de proyecto [mm]</translation>
+    </message>
+    <message>
+        <source>Export dropper schedule</source>
+        <translation>Exportar el despiece de péndolas</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Archivos CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export schedule</source>
+        <translation>Exportar despiece</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>Archivos CSV (*.csv);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Nothing was imported:</source>
+        <translation>No se importó nada:</translation>
+    </message>
+    <message>
+        <source>Import dropper lengths</source>
+        <translation>Importar longitudes de péndola</translation>
+    </message>
+    <message>
+        <source>Import height profile</source>
+        <translation>Importar perfil de alturas</translation>
+    </message>
+    <message>
+        <source>The line or the element length has changed since these statics were computed: press Compute statics again.</source>
+        <translation>La línea o la longitud de elemento han cambiado desde que se calculó esta estática: pulse de nuevo Calcular la estática.</translation>
     </message>
     <message>
         <source>Computing the statics…</source>
@@ -5146,10 +5320,6 @@ rigidez [N/m]</translation>
         <translation>No se puede calcular la estática: %1</translation>
     </message>
     <message>
-        <source>Computed in %1 s: %2 unknowns, %3; the solved contact wire is within %4 mm of its designed height at every dropper. Elasticity of span %5: %6 mm/N at its start support, %7 mm/N at mid-span, %8 to %9 mm/N, non-uniformity %10 %.</source>
-        <translation>Calculado en %1 s: %2 incógnitas, %3; el hilo de contacto calculado queda a menos de %4 mm de su altura de proyecto en cada péndola. Elasticidad del vano %5: %6 mm/N en su apoyo inicial, %7 mm/N en el centro, de %8 a %9 mm/N, falta de uniformidad %10 %.</translation>
-    </message>
-    <message>
         <source>%1 droppers, of which %2 stitch droppers</source>
         <translation>%1 péndolas, de ellas %2 péndolas de la Y</translation>
     </message>
@@ -5158,12 +5328,44 @@ rigidez [N/m]</translation>
         <translation>%1 péndolas</translation>
     </message>
     <message>
+        <source>Elasticity of span %1: %2 mm/N at its start support, %3 mm/N at mid-span, %4 to %5 mm/N, non-uniformity %6 %.</source>
+        <translation>Elasticidad del vano %1: %2 mm/N en su apoyo inicial, %3 mm/N en el centro, de %4 a %5 mm/N, falta de uniformidad %6 %.</translation>
+    </message>
+    <message>
+        <source>Computed in %1 s: %2 unknowns, %3; the solved contact wire is within %4 mm of its designed height at every dropper. %5</source>
+        <translation>Calculado en %1 s: %2 incógnitas, %3; el hilo de contacto calculado queda a menos de %4 mm de su altura de proyecto en cada péndola. %5</translation>
+    </message>
+    <message>
+        <source>Computed in %1 s: %2 unknowns, %3, hung as built from the droppers&apos; lengths as cut; the contact wire lies up to %4 mm from its designed height. %5 %6</source>
+        <translation>Calculado en %1 s: %2 incógnitas, %3, colgada como construida a partir de las longitudes de corte de las péndolas; el hilo de contacto queda hasta a %4 mm de su altura de proyecto. %5 %6</translation>
+    </message>
+    <message>
+        <source>No dropper is slack.</source>
+        <translation>Ninguna péndola está floja.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n dropper(s) slack in the static state (largest slack %1 mm): they carry nothing until the wire rises.</source>
+        <translation><numerusform>%n péndola floja en el estado estático (holgura máxima %1 mm): no soporta nada hasta que el hilo sube.</numerusform><numerusform>%n péndolas flojas en el estado estático (holgura máxima %1 mm): no soportan nada hasta que el hilo sube.</numerusform></translation>
+    </message>
+    <message>
+        <source>hung − designed [mm]</source>
+        <translation>colgada − proyecto [mm]</translation>
+    </message>
+    <message>
         <source>stitch %1, support %2</source>
         <translation>Y %1, apoyo %2</translation>
     </message>
     <message>
         <source>Stitch dropper %1 of the stitch wire at support %2: it hangs from the stitch wire, not from the messenger.</source>
         <translation>Péndola %1 de la péndola en Y del apoyo %2: cuelga de la péndola en Y, no del sustentador.</translation>
+    </message>
+    <message>
+        <source>given</source>
+        <translation>dada</translation>
+    </message>
+    <message>
+        <source>Slack in the static state: this dropper, as cut, is %1 mm longer than the distance between its clamps and carries nothing.</source>
+        <translation>Floja en el estado estático: esta péndola, tal como se cortó, es %1 mm más larga que la distancia entre sus grapas y no soporta nada.</translation>
     </message>
     <message>
         <source>static contact wire (solved), span %1</source>
@@ -5188,6 +5390,34 @@ rigidez [N/m]</translation>
     <message>
         <source>span %1, small force</source>
         <translation>vano %1, fuerza pequeña</translation>
+    </message>
+    <message>
+        <source>catenary %1, at its droppers</source>
+        <translation>catenaria %1, en sus péndolas</translation>
+    </message>
+    <message>
+        <source>contact wire at the droppers</source>
+        <translation>hilo de contacto en las péndolas</translation>
+    </message>
+    <message>
+        <source>slack dropper</source>
+        <translation>péndola floja</translation>
+    </message>
+    <message>
+        <source>There is no schedule to export: compute the statics of the case first.</source>
+        <translation>No hay despiece que exportar: calcule primero la estática del caso.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Dropper schedule of %n dropper(s) written to %1.</source>
+        <translation><numerusform>Despiece de %n péndola escrito en %1.</numerusform><numerusform>Despiece de %n péndolas escrito en %1.</numerusform></translation>
+    </message>
+    <message>
+        <source>Dropper lengths as cut read from %1: the line is hung as built; press Compute statics to see it.</source>
+        <translation>Longitudes de corte leídas de %1: la línea se cuelga como construida; pulse Calcular estática para verla.</translation>
+    </message>
+    <message>
+        <source>Contact-wire height profile read from %1 as the line&apos;s designed geometry; press Compute statics to see it.</source>
+        <translation>Perfil de alturas del hilo de contacto leído de %1 como geometría de proyecto de la línea; pulse Calcular estática para verla.</translation>
     </message>
 </context>
 <context>
