@@ -109,6 +109,7 @@ int addedIn(const QString& table, const QString& column) {
         {{"droppers", "cut_length_m"}, 7},
         {{"stitch_droppers", "cut_length_m"}, 7},
         {{"cases", "statics_mode"}, 7},
+        {{"studies", "base_case_json"}, 8},
     };
     const auto it = added.find({table, column});
     return it == added.end() ? 1 : it->second;
@@ -125,6 +126,7 @@ constexpr JsonColumn kJsonColumns[] = {
     {"results", "settings", "object"},
     {"results", "summary", "object"},
     {"studies", "definition", "object"},
+    {"studies", "base_case_json", "object"},  // NULL for studies stored before schema 8
     {"study_runs", "parameter_values", "array"},
     {"study_runs", "run_case", "object"},
     {"study_runs", "statistics", "object"},
@@ -480,7 +482,8 @@ bool Catalogue::migrate(int from, QString* error) {
         ":/catalogue/migrations/004_studies.sql",
         ":/catalogue/migrations/005_stitch_wires_and_static_force_at.sql",
         ":/catalogue/migrations/006_moving_window.sql",
-        ":/catalogue/migrations/007_as_built_droppers.sql"};
+        ":/catalogue/migrations/007_as_built_droppers.sql",
+        ":/catalogue/migrations/008_study_base_case.sql"};
     static_assert(std::size(kSteps) == kSchemaVersion + 1);
     if (from < 1 || from > kSchemaVersion)
         return fail(error, QObject::tr("%1: has an impossible catalogue schema number (%2).")
@@ -591,13 +594,13 @@ bool Catalogue::verify(int version, QString* error) {
             }
         }
         for (const JsonColumn& j : kJsonColumns) {
-            if (addedIn(j.table, "") > version)
+            if (std::max(addedIn(j.table, ""), addedIn(j.table, j.column)) > version)
                 continue;
             const bool named = QString(j.table) != "results" && QString(j.table) != "study_runs";
-            QSqlQuery bad =
-                exec(m_db, QString("SELECT %1 FROM %2 WHERE json_valid(%3) = 0 OR json_type(%3) <> "
-                                   "'%4' LIMIT 1")
-                               .arg(named ? "name" : "rowid", j.table, j.column, j.type));
+            QSqlQuery bad = exec(
+                m_db, QString("SELECT %1 FROM %2 WHERE %3 IS NOT NULL AND (json_valid(%3) = 0 OR "
+                              "json_type(%3) <> '%4') LIMIT 1")
+                          .arg(named ? "name" : "rowid", j.table, j.column, j.type));
             if (bad.next())
                 throw DbError{QObject::tr("%1: is damaged: %2 has a malformed %3 (not a JSON %4).")
                                   .arg(m_path, rowLabel(j.table, bad.record(), bad.value(0)),

@@ -4,18 +4,49 @@
 #include <QFile>
 #include <QFont>
 #include <QImage>
+#include <QJsonArray>
 #include <QPageSize>
 #include <QPdfWriter>
 #include <QTextDocument>
 #include <QUrl>
 
 #include "catenaria/version.hpp"
+#include "db/study_json.hpp"
 
 namespace catenaria::cli {
 namespace {
 
 QString esc(const QString& s) {
     return s.toHtmlEscaped();
+}
+
+// One CSV line split into fields (a quoted field may hold commas and doubled quotes).
+QStringList csvFields(const QString& line) {
+    QStringList out;
+    QString cur;
+    bool quoted = false;
+    for (int i = 0; i < line.size(); ++i) {
+        const QChar c = line[i];
+        if (quoted) {
+            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+                cur += '"';
+                ++i;
+            } else if (c == '"') {
+                quoted = false;
+            } else {
+                cur += c;
+            }
+        } else if (c == '"') {
+            quoted = true;
+        } else if (c == ',') {
+            out << cur;
+            cur.clear();
+        } else {
+            cur += c;
+        }
+    }
+    out << cur;
+    return out;
 }
 
 // study.csv as an HTML table (numbers rounded for reading; the CSV keeps every digit).
@@ -26,10 +57,16 @@ QString csvTable(const QString& path) {
     QString html =
         "<table border='1' cellspacing='0' cellpadding='1' width='100%' style='font-size:6.5pt'>";
     bool header = true;
+    int reason = -1;  // the failed runs' reasons are listed above the table, whole
     while (!f.atEnd()) {
-        const QStringList cells = QString::fromUtf8(f.readLine()).trimmed().split(',');
+        const QStringList cells = csvFields(QString::fromUtf8(f.readLine()).trimmed());
+        if (header)
+            reason = static_cast<int>(cells.indexOf("reason"));
         html += "<tr>";
-        for (const QString& c : cells) {
+        for (int i = 0; i < static_cast<int>(cells.size()); ++i) {
+            if (i == reason)
+                continue;
+            const QString& c = cells[i];
             bool number = false;
             const double v = c.toDouble(&number);
             const QString text = header || !number || c == QString::number(static_cast<int>(v))
@@ -64,6 +101,21 @@ int writeStudyReport(const PreparedStudy& s, const QString& summary, QString* er
                     .arg(s.samples)
                     .arg(QString::fromLatin1(kVersionString))) +
             "</p>";
+    // What the statistics are of, before any of them: n of N runs done, k failed (each with
+    // its reason), and the governing pantograph.
+    const QJsonObject table = db::readJsonObject(dir.filePath("study.json"));
+    html += "<p><b>" + esc(table.value("summary").toString()) + "</b></p>";
+    const QJsonArray failed = table.value("failed_runs").toArray();
+    if (!failed.isEmpty()) {
+        html += "<p>" + esc(QObject::tr("Failed runs (not in the statistics):")) + "</p><ul>";
+        for (const auto& f : failed)
+            html += "<li>" +
+                    esc(QObject::tr("run %1: %2")
+                            .arg(f.toObject().value("run").toInt())
+                            .arg(f.toObject().value("reason").toString())) +
+                    "</li>";
+        html += "</ul>";
+    }
     html += "<h2>" + esc(QObject::tr("Summary")) +
             "</h2><p style='font-family:monospace; font-size:7pt; white-space:pre-wrap'>" +
             esc(summary) + "</p>";

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "post/verdict.hpp"
+
 namespace catenaria::study {
 
 std::vector<Statistic> allStatistics() {
@@ -67,6 +69,65 @@ double statisticValue(const dynamics::SimulationResult& r, int pantograph, Stati
             break;
     }
     return std::numeric_limits<double>::quiet_NaN();
+}
+
+namespace {
+
+Statistic statisticOf(post::Quantity q) {
+    switch (q) {
+        case post::Quantity::MeanForce:
+            return Statistic::Mean;
+        case post::Quantity::StandardDeviation:
+            return Statistic::Sigma;
+        case post::Quantity::StatisticalMaximum:
+            return Statistic::StatMax;
+        case post::Quantity::StatisticalMinimum:
+            return Statistic::StatMin;
+        case post::Quantity::MaximumForce:
+            return Statistic::Max;
+        case post::Quantity::MinimumForce:
+            return Statistic::Min;
+        case post::Quantity::Uplift:
+            return Statistic::UpliftMm;
+        case post::Quantity::ContactLoss:
+            return Statistic::LossPercent;
+    }
+    return Statistic::Sigma;
+}
+
+}  // namespace
+
+std::vector<PantographJudgement> judgePantographs(const SimulationCase& c,
+                                                  const dynamics::SimulationResult& r) {
+    std::vector<PantographJudgement> out(r.pantographs.size());
+    for (auto& j : out)
+        j.worstRatio = std::numeric_limits<double>::quiet_NaN();
+    const post::Verdict v = post::assessRun(c, r);
+    for (const post::PantographVerdict& pv : v.pantographs) {
+        if (pv.pantograph < 0 || pv.pantograph >= static_cast<int>(out.size()))
+            continue;
+        auto& j = out[static_cast<std::size_t>(pv.pantograph)];
+        j.checksFailed = pv.failures;
+        if (pv.decisive >= 0) {
+            j.worstRatio = pv.utilisation;
+            j.worst = statisticOf(v.checks[static_cast<std::size_t>(pv.decisive)].quantity);
+        }
+    }
+    return out;
+}
+
+int governingPantograph(const std::vector<PantographJudgement>& overRuns) {
+    int best = -1;
+    for (std::size_t p = 0; p < overRuns.size(); ++p) {
+        const auto& x = overRuns[p];
+        if (std::isnan(x.worstRatio))
+            continue;
+        const auto& b = overRuns[static_cast<std::size_t>(std::max(best, 0))];
+        if (best < 0 || x.checksFailed > b.checksFailed ||
+            (x.checksFailed == b.checksFailed && x.worstRatio > b.worstRatio))
+            best = static_cast<int>(p);
+    }
+    return best;
 }
 
 double percentile(std::vector<double> v, double p) {
