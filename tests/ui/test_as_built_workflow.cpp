@@ -12,6 +12,7 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
@@ -61,7 +62,8 @@ QString clickWithFile(QPushButton* button, const QString& path, const QString& s
     QString warning;
     const auto chooser = test::onNextModal<QFileDialog>(
         [&](QFileDialog& d) {
-            d.selectFile(path);
+            d.setDirectory(QFileInfo(path).absolutePath());
+            d.selectFile(QFileInfo(path).fileName());
             static_cast<QDialog&>(d).accept();
         },
         &dialog);
@@ -117,6 +119,7 @@ TEST_CASE("as built: schedule out, measured lengths in (a bad row refused), devi
     const QString schedule = dir.filePath("schedule.csv");
     CHECK(clickWithFile(exportButton, schedule).isEmpty());
     const auto read = db::readCutLengths(schedule);
+    INFO(read.errors.join("\n").toStdString() << "; " << w.lastMessage().toStdString());
     REQUIRE(read.errors.isEmpty());
     REQUIRE(read.rows.size() == 90);
     CHECK(w.lastMessage().contains("schedule.csv"));
@@ -188,7 +191,7 @@ TEST_CASE("as built: schedule out, measured lengths in (a bad row refused), devi
     CHECK(r.largestSlack > 0.005);
     CHECK(r.largestSlack < 0.030);
     CHECK(summary->text().contains("hung as built"));
-    CHECK(summary->text().contains("1 dropper(s) slack") || summary->text().contains("slack"));
+    CHECK(summary->text().contains("slack in the static state"));
     auto* table = child<QTableWidget>(w, "staticsTable");
     const int row = 4 * 9;  // span 5, dropper 1
     CHECK(table->item(row, 9)->text() == "given");
