@@ -14,6 +14,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -62,8 +63,11 @@ QString clickWithFile(QPushButton* button, const QString& path, const QString& s
     QString warning;
     const auto chooser = test::onNextModal<QFileDialog>(
         [&](QFileDialog& d) {
-            d.setDirectory(QFileInfo(path).absolutePath());
-            d.selectFile(QFileInfo(path).fileName());
+            // Typed into the name field as a user does (selectFile leaves a field that has
+            // the focus as it is).
+            auto* name = d.findChild<QLineEdit*>("fileNameEdit");
+            REQUIRE(name);
+            name->setText(path);
             static_cast<QDialog&>(d).accept();
         },
         &dialog);
@@ -139,8 +143,9 @@ TEST_CASE("as built: schedule out, measured lengths in (a bad row refused), devi
     CHECK(w.undoStack()->count() == undoBefore);
     CHECK_FALSE(w.editor()->currentCase().catenaries[0].spans[4].droppers[0].cutLength);
 
-    // 3. The schedule's lengths with dropper 1 of span 5 cut 30 mm too long and dropper 5
-    //    5 mm too long, as installed: one edit, one undo step; the statics go stale.
+    // 3. The schedule's lengths with dropper 5 of span 5 cut 60 mm too long (the wire cannot
+    //    sag that far between its neighbours: it hangs slack) and dropper 5 of span 3 cut 5 mm
+    //    too long, as installed: one edit, one undo step; the statics go stale.
     QString text;
     {
         QFile f(schedule);
@@ -150,9 +155,9 @@ TEST_CASE("as built: schedule out, measured lengths in (a bad row refused), devi
     QStringList lines = text.split('\n');
     for (QString& line : lines) {
         const QStringList cells = line.split(',');
-        if (cells.size() > 9 && cells[1] == "5" && (cells[2] == "1" || cells[2] == "5")) {
+        if (cells.size() > 9 && (cells[1] == "5" || cells[1] == "3") && cells[2] == "5") {
             QStringList c = cells;
-            c[8] = QString::number(c[8].toDouble() + (cells[2] == "1" ? 0.030 : 0.005), 'f', 10);
+            c[8] = QString::number(c[8].toDouble() + (cells[1] == "5" ? 0.060 : 0.005), 'f', 10);
             line = c.join(',');
         }
     }
@@ -161,9 +166,9 @@ TEST_CASE("as built: schedule out, measured lengths in (a bad row refused), devi
     CHECK(clickWithFile(child<QPushButton>(w, "importCutLengths"), good).isEmpty());
     CHECK(w.undoStack()->count() == undoBefore + 1);
     const SimulationCase built = w.editor()->currentCase();
-    REQUIRE(built.catenaries[0].spans[4].droppers[0].cutLength);
-    CHECK(*built.catenaries[0].spans[4].droppers[0].cutLength ==
-          Approx(read.rows[36].length + 0.030).margin(1e-9));
+    REQUIRE(built.catenaries[0].spans[4].droppers[4].cutLength);
+    CHECK(*built.catenaries[0].spans[4].droppers[4].cutLength ==
+          Approx(read.rows[40].length + 0.060).margin(1e-9));
     CHECK(usesAsBuiltStatics(built));
     CHECK_FALSE(exportButton->isEnabled());  // the schedule shown is no longer the case's
     auto* summary = child<QLabel>(w, "staticsSummary");
@@ -176,8 +181,8 @@ TEST_CASE("as built: schedule out, measured lengths in (a bad row refused), devi
     QApplication::processEvents();
     auto* droppers = child<QTableWidget>(w, "dropperTable");
     REQUIRE(droppers->rowCount() == 9);
-    CHECK(droppers->item(0, 4)->text().toDouble() ==
-          Approx(*built.catenaries[0].spans[4].droppers[0].cutLength).margin(1e-9));
+    CHECK(droppers->item(4, 4)->text().toDouble() ==
+          Approx(*built.catenaries[0].spans[4].droppers[4].cutLength).margin(1e-9));
     CHECK(droppers->horizontalHeaderItem(4)->text().contains("as cut"));
     shotOfTheEditor(w, "asbuilt_dropper_table");
 
@@ -188,20 +193,21 @@ TEST_CASE("as built: schedule out, measured lengths in (a bad row refused), devi
     REQUIRE(r.error.isEmpty());
     CHECK(r.asBuilt);
     CHECK(r.slackDroppers == 1);
-    CHECK(r.largestSlack > 0.005);
-    CHECK(r.largestSlack < 0.030);
+    CHECK(r.largestSlack > 0.010);
+    CHECK(r.largestSlack < 0.060);
     CHECK(summary->text().contains("hung as built"));
     CHECK(summary->text().contains("slack in the static state"));
     auto* table = child<QTableWidget>(w, "staticsTable");
-    const int row = 4 * 9;  // span 5, dropper 1
+    const int row = 4 * 9 + 4;  // span 5, dropper 5
     CHECK(table->item(row, 9)->text() == "given");
     CHECK(table->item(row, 10)->text().toDouble() == Approx(r.largestSlack * 1e3).margin(0.06));
     CHECK(table->horizontalHeaderItem(8)->text().contains("hung"));
-    // The deviation at span 5's dropper 5 (5 mm too long): the wire lower by about 2.2 mm.
-    const double dev5 = (r.droppers[row + 4].solvedHeight - r.droppers[row + 4].designHeight) * 1e3;
-    INFO("span 5, dropper 5 hangs " << dev5 << " mm from its designed height");
+    // The deviation at span 3's dropper 5 (5 mm too long): the wire lower by about 2.2 mm.
+    const int row3 = 2 * 9 + 4;
+    const double dev5 = (r.droppers[row3].solvedHeight - r.droppers[row3].designHeight) * 1e3;
+    INFO("span 3, dropper 5 hangs " << dev5 << " mm from its designed height");
     CHECK(dev5 < -1.5);
-    CHECK(dev5 > -5.0);
+    CHECK(dev5 > -3.0);
     auto* deviation = child<QCustomPlot>(w, "staticsDeviationPlot");
     REQUIRE(deviation->graphCount() == 2);  // the contact wire, the slack dropper
     CHECK(deviation->graph(0)->dataCount() == 90);
@@ -212,10 +218,10 @@ TEST_CASE("as built: schedule out, measured lengths in (a bad row refused), devi
     // Undo takes the import back in one step.
     w.undoStack()->undo();
     QApplication::processEvents();
-    CHECK_FALSE(w.editor()->currentCase().catenaries[0].spans[4].droppers[0].cutLength);
+    CHECK_FALSE(w.editor()->currentCase().catenaries[0].spans[4].droppers[4].cutLength);
     w.undoStack()->redo();
     QApplication::processEvents();
-    REQUIRE(w.editor()->currentCase().catenaries[0].spans[4].droppers[0].cutLength);
+    REQUIRE(w.editor()->currentCase().catenaries[0].spans[4].droppers[4].cutLength);
 
     // 5. The run of the line as it is, the statics named in its inputs.
     computeStatics(w);
