@@ -479,6 +479,15 @@ void readCase(const QJsonObject& root, CaseReadResult& r) {
 CaseReadResult caseFromJson(const QJsonObject& root) {
     CaseReadResult r;
     readCase(root, r);
+    // At most the first problems, then how many more (validateCase caps its own the same way).
+    if (r.errors.size() > qsizetype(limits::kMaxProblemsListed) + 1) {
+        std::vector<std::string> all;
+        for (const auto& e : r.errors)
+            all.push_back(e.toStdString());
+        r.errors.clear();
+        for (const auto& e : capProblems(std::move(all)))
+            r.errors.append(QString::fromStdString(e));
+    }
     if (r.errors.isEmpty()) {
         for (const auto& p : validateCase(r.simulationCase))
             r.errors.append(QString::fromStdString(p));

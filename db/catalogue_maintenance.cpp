@@ -14,6 +14,12 @@ namespace catenaria::db {
 bool Catalogue::backupTo(const QString& path, bool replace, QString* error) {
     if (path.trimmed().isEmpty())
         return sql::fail(error, QObject::tr("the backup needs a file name."));
+    // A link (even one to nothing) would put the copy wherever it points, outside the folder
+    // the user sees.
+    if (QFileInfo(path).isSymLink() || QFileInfo(path + ".part").isSymLink())
+        return sql::fail(error, QObject::tr("%1 is a symbolic link; choose a plain file for the "
+                                            "backup.")
+                                    .arg(path));
     if (QFileInfo::exists(path) && !replace)
         return sql::fail(
             error, QObject::tr("%1 exists already; choose a new file for the backup.").arg(path));

@@ -7,6 +7,7 @@
 #include <QTextStream>
 
 #include "catenaria/version.hpp"
+#include "db/safe_name.hpp"
 #include "model/validation.hpp"
 #include "post/statistics.hpp"
 #include "post/verdict.hpp"
@@ -277,18 +278,7 @@ bool writeRunOutputs(const SimulationCase& c, const dynamics::SimulationResult& 
 }
 
 QString safeFileName(const QString& name) {
-    QString out;
-    for (const QChar ch : name) {
-        const bool bad = ch == '/' || ch == '\\' || ch == ':' || ch == '*' || ch == '?' ||
-                         ch == '"' || ch == '<' || ch == '>' || ch == '|' ||
-                         ch.category() == QChar::Other_Control;
-        out += bad ? QChar('_') : ch;
-    }
-    out.replace(QStringLiteral(".."), QStringLiteral("_"));
-    while (out.startsWith('.') || out.startsWith(' '))
-        out.remove(0, 1);
-    out = out.trimmed();
-    return out.isEmpty() ? QStringLiteral("case") : out.left(120);
+    return safePathName(name, QStringLiteral("case"));
 }
 
 }  // namespace catenaria::db

@@ -32,8 +32,8 @@ std::optional<dynamics::SimulationResult> resultFromSeries(const SimulationCase&
 bool writeRunOutputs(const SimulationCase& c, const dynamics::SimulationResult& r,
                      const QString& dir, QString* error);
 
-// A case name as a file or folder name: no path separators, no "..", no leading dot, no
-// characters Windows refuses; "case" when nothing is left. A case named "../x" gives "_x".
+// A case name as a file or folder name: db::safePathName (db/safe_name.hpp), "case" when
+// nothing is left. A case named "../x" gives "-x".
 QString safeFileName(const QString& name);
 
 }  // namespace catenaria::db

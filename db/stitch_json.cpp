@@ -2,6 +2,8 @@
 
 #include <QJsonArray>
 
+#include "db/study_json.hpp"
+
 namespace catenaria::db {
 namespace {
 
@@ -12,6 +14,16 @@ double number(const QJsonObject& o, const char* key, const QString& where, QStri
     else if (!v.isDouble())
         errors->append(where + QStringLiteral(": field \"%1\" must be a number.").arg(key));
     return v.toDouble();
+}
+
+// Every key of `o` not in `known` is refused, with the nearest known key (as the case reader
+// does for every other object).
+void unknownKeys(const QJsonObject& o, const QStringList& known, const QString& where,
+                 QStringList* errors) {
+    for (const QString& k : o.keys())
+        if (!known.contains(k))
+            errors->append(where + QStringLiteral(": unknown key \"%1\"; did you mean \"%2\"?")
+                                       .arg(k, nearestPath(k, known)));
 }
 
 }  // namespace
@@ -29,6 +41,7 @@ std::optional<StitchWire> readStitchWire(const QJsonObject& support, const QStri
         return std::nullopt;
     }
     const QJsonObject o = v.toObject();
+    unknownKeys(o, {"type", "tension_N", "length_m", "droppers"}, w, errors);
     StitchWire s;
     const QString type = o.value("type").toString();
     const auto it = wires.find(type);
@@ -49,7 +62,12 @@ std::optional<StitchWire> readStitchWire(const QJsonObject& support, const QStri
     const QJsonArray dl = dv.toArray();
     for (int i = 0; i < dl.size(); ++i) {
         const QString dw = where + QStringLiteral(", stitch dropper %1").arg(i + 1);
+        if (!dl[i].isObject()) {
+            errors->append(dw + ": must be an object.");
+            continue;
+        }
         const QJsonObject d = dl[i].toObject();
+        unknownKeys(d, {"x_m", "type", "cut_length_m"}, dw, errors);
         StitchDropper sd;
         sd.position = number(d, "x_m", dw, errors);
         const QString dt = d.value("type").toString();

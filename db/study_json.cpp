@@ -116,11 +116,11 @@ struct Segment {
 
 bool parsePath(const QString& path, std::vector<Segment>* out) {
     static const QRegularExpression re(
-        QStringLiteral("^([A-Za-z_][A-Za-z0-9_]*)(?:\\[(\\d+)\\])?$"));
+        QStringLiteral("^([A-Za-z_][A-Za-z0-9_]*)(?:\\[(0|[1-9][0-9]{0,8})\\])?$"));
     for (const QString& part : path.split('.')) {
         const auto m = re.match(part);
         if (!m.hasMatch())
-            return false;
+            return false;  // also an index of ten digits or more, or with a leading zero: no wrap
         out->push_back({m.captured(1), m.captured(2).isEmpty() ? -1 : m.captured(2).toInt()});
     }
     return !out->empty();

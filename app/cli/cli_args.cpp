@@ -1,6 +1,8 @@
 #include "cli/cli_args.hpp"
 
+#include <cmath>
 #include <cstdlib>
+#include <regex>
 #include <stdexcept>
 
 namespace catenaria::cli {
@@ -28,11 +30,22 @@ Args parseArgs(int argc, char** argv, int first, const std::set<std::string>& fl
 }
 
 double parseNumber(const std::string& text, const std::string& option) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0')
-        throw UsageError(option + " must be a number, got \"" + text + "\"");
+    // Decimal only: no hexadecimal ("0x1"), no "inf" or "nan", no leading or trailing blanks.
+    static const std::regex decimal(R"([+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)");
+    if (!std::regex_match(text, decimal))
+        throw UsageError(option + " must be a decimal number, got \"" + text + "\"");
+    const double v = std::strtod(text.c_str(), nullptr);
+    if (!std::isfinite(v))
+        throw UsageError(option + " is out of range, got \"" + text + "\"");
     return v;
+}
+
+int parseWholeNumber(const std::string& text, const std::string& option, int min, int max) {
+    const double v = parseNumber(text, option);
+    if (v != std::floor(v) || v < min || v > max)
+        throw UsageError(option + " must be a whole number within " + std::to_string(min) + "…" +
+                         std::to_string(max) + ", got \"" + text + "\"");
+    return static_cast<int>(v);
 }
 
 }  // namespace catenaria::cli

@@ -39,5 +39,7 @@ Args parseArgs(int argc, char** argv, int first, const std::set<std::string>& fl
 
 // Parses a number, throwing UsageError naming the option when it is not one.
 double parseNumber(const std::string& text, const std::string& option);
+// A whole number within [min, max] written in decimal ("0x1", "1e99", "2.5" are refused).
+int parseWholeNumber(const std::string& text, const std::string& option, int min, int max);
 
 }  // namespace catenaria::cli

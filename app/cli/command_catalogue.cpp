@@ -130,7 +130,8 @@ int commandCatalogue(int argc, char** argv) {
         return kExitOk;
     }
     if (action == "compact") {
-        auto c = openCatalogue(a, Mode::Create);
+        // Compacting a file that is not there is a typo: nothing is created.
+        auto c = openCatalogue(a, a.has("--db") ? Mode::ReadWrite : Mode::Create);
         const qint64 before = QFileInfo(c->path()).size();
         if (!c->compact(&error))
             throw InputError("catalogue compact: " + error.toStdString());

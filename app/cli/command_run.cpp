@@ -57,13 +57,13 @@ int commandRun(int argc, char** argv) {
         const auto x = s.find('x');
         if (x == std::string::npos)
             throw UsageError("--video-size must be WIDTHxHEIGHT, e.g. 1280x720");
-        video.width = static_cast<int>(parseNumber(s.substr(0, x), "--video-size"));
-        video.height = static_cast<int>(parseNumber(s.substr(x + 1), "--video-size"));
+        video.width = parseWholeNumber(s.substr(0, x), "--video-size", 64, 16384);
+        video.height = parseWholeNumber(s.substr(x + 1), "--video-size", 64, 16384);
         if (video.width < 64 || video.height < 64 || video.width % 2 || video.height % 2)
             throw InputError("--video-size: width and height must be even numbers of at least 64.");
     }
     if (a.has("--fps")) {
-        video.fps = static_cast<int>(parseNumber(a.option("--fps"), "--fps"));
+        video.fps = parseWholeNumber(a.option("--fps"), "--fps", 1, 120);
         if (video.fps < 1 || video.fps > 120)
             throw InputError("--fps: must be within 1…120.");
     }

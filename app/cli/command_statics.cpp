@@ -68,9 +68,8 @@ int commandStatics(int argc, char** argv) {
     }
     const auto& cs = st.catenaries.front();
     const int spans = static_cast<int>(c.catenaries.front().spans.size());
-    const int span = a.has("--span")
-                         ? static_cast<int>(parseNumber(a.option("--span"), "--span")) - 1
-                         : (spans - 1) / 2;
+    const int span = a.has("--span") ? parseWholeNumber(a.option("--span"), "--span", 1, spans) - 1
+                                     : (spans - 1) / 2;
     if (span < 0 || span >= spans)
         throw InputError("--span: the catenary has spans 1 to " + std::to_string(spans) + ".");
     const auto el = statics::contactWireElasticity(*cs.mesh, cs.matrices, span);

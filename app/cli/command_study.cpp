@@ -10,6 +10,7 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <cstdio>
+#include <limits>
 #include <thread>
 
 #include "cli/cli_args.hpp"
@@ -17,6 +18,7 @@
 #include "cli/study_dir.hpp"
 #include "cli/study_engines.hpp"
 #include "cli/study_report.hpp"
+#include "db/safe_name.hpp"
 #include "model/validation.hpp"
 
 namespace catenaria::cli {
@@ -25,10 +27,7 @@ namespace {
 int wholeNumber(const Args& a, const std::string& option, int min, int fallback) {
     if (!a.has(option))
         return fallback;
-    const double v = parseNumber(a.option(option), option);
-    if (v != static_cast<int>(v) || v < min)
-        throw UsageError(option + " must be a whole number of at least " + std::to_string(min));
-    return static_cast<int>(v);
+    return parseWholeNumber(a.option(option), option, min, std::numeric_limits<int>::max());
 }
 
 }  // namespace
@@ -58,8 +57,8 @@ int commandStudy(int argc, char** argv) {
         const QString path = db::resolveStudyFile(QString::fromStdString(a.positional[0]));
         const auto sr =
             db::readStudyFile(path.isEmpty() ? QString::fromStdString(a.positional[0]) : path);
-        out = QStringLiteral("out/%1").arg(QString::fromStdString(
-            sr.definition.name.empty() ? std::string("study") : sr.definition.name));
+        out = QStringLiteral("out/") +
+              db::safePathName(QString::fromStdString(sr.definition.name), QStringLiteral("study"));
     }
     const PreparedStudy s = prepareStudy(a.positional[0], out, a.option("--db"));
     if (engine == "slurm") {
@@ -112,10 +111,9 @@ int commandStudyTask(int argc, char** argv) {
     const Args a = parseArgs(argc, argv, 2, {}, {"--index"});
     if (a.positional.size() != 1 || !a.has("--index"))
         throw UsageError("study-task needs the study folder and --index I");
-    const double i = parseNumber(a.option("--index"), "--index");
-    if (i != static_cast<int>(i))
-        throw UsageError("--index must be a whole number");
-    return runStudyTask(QString::fromStdString(a.positional[0]), static_cast<int>(i));
+    const int i =
+        parseWholeNumber(a.option("--index"), "--index", 0, std::numeric_limits<int>::max());
+    return runStudyTask(QString::fromStdString(a.positional[0]), i);
 }
 
 int commandStudyCollect(int argc, char** argv) {

@@ -37,6 +37,8 @@ constexpr double kMaxTension = 1.0e6;           // N
 constexpr double kMaxWireMass = 20.0;           // kg/m
 constexpr double kMaxEi = 1.0e5;                // N·m²
 constexpr double kMaxSpeedKmh = 600.0;          // km/h
+constexpr double kMinPenaltyStiffness = 1.0e3;  // N/m, softer lets the head sink into the wire
+constexpr double kMaxStiffness = 1.0e8;         // N/m, springs, contact: stiffer than steel parts
 constexpr double kSupportTolerance = 0.01;      // m, an uplift point "at" a support
 constexpr double kDesignSpeedRatio = 0.7;       // of the wave speed: the usual design limit
 constexpr double kStepsPerCutoffPeriod = 20.0;  // time steps per period of the filter cut-off
@@ -272,20 +274,18 @@ std::vector<std::string> validateOverlap(const Catenary& a, const Catenary& b) {
     return out;
 }
 
-std::vector<std::string> validateCase(const SimulationCase& c) {
+namespace {
+
+std::vector<std::string> validateCaseItems(const SimulationCase& c) {
     std::vector<std::string> out;
     if (c.catenaries.empty())
         out.push_back("line: the case has no catenary.");
-    if (c.catenaries.size() > 2)
-        out.push_back("line: at most two catenaries are supported.");
     for (std::size_t i = 0; i < c.catenaries.size(); ++i) {
         auto p = validateCatenary(c.catenaries[i], "catenary " + std::to_string(i + 1));
         out.insert(out.end(), p.begin(), p.end());
     }
     if (c.train.empty())
         out.push_back("train: the case has no pantograph.");
-    if (c.train.size() > 4)
-        out.push_back("train: at most four pantographs are supported.");
     for (std::size_t i = 0; i < c.train.size(); ++i) {
         auto p = validatePantograph(c.train[i].type, "pantograph " + std::to_string(i + 1));
         out.insert(out.end(), p.begin(), p.end());
@@ -365,8 +365,9 @@ std::vector<std::string> validateCase(const SimulationCase& c) {
             "solver: the implicit integrator needs a time step (0 = automatic is for "
             "the explicit one).");
     if (s.contact == ContactMethod::Penalty &&
-        (!(s.contactStiffness > 0.0) || !finite(s.contactStiffness)))
-        out.push_back("solver: penalty contact stiffness must be positive (got " +
+        (!(s.contactStiffness >= kMinPenaltyStiffness) || !(s.contactStiffness <= kMaxStiffness)))
+        out.push_back("solver: penalty contact stiffness must be within [" +
+                      num(kMinPenaltyStiffness) + ", " + num(kMaxStiffness) + "] N/m (got " +
                       num(s.contactStiffness) + " N/m).");
     if (s.contact == ContactMethod::Lagrange &&
         (!(s.contactStiffness >= 0.0) || !finite(s.contactStiffness)))
@@ -413,6 +414,76 @@ std::vector<std::string> validateCase(const SimulationCase& c) {
         out.push_back("evaluation: filter cut-off must be positive (got " + num(e.filterCutoff) +
                       " Hz).");
     return out;
+}
+
+}  // namespace
+
+std::vector<std::string> validateSizes(const SimulationCase& c) {
+    using namespace limits;
+    std::vector<std::string> out;
+    static_assert(kMaxCatenaries == 2 && kMaxPantographs == 4, "the sentences below name them");
+    if (c.catenaries.size() > kMaxCatenaries)
+        out.push_back("line: at most two catenaries are supported.");
+    if (c.train.size() > kMaxPantographs)
+        out.push_back("train: at most four pantographs are supported.");
+    for (std::size_t i = 0; i < c.train.size() && i < kMaxPantographs; ++i)
+        if (c.train[i].type.masses.size() > kMaxMassesPerPantograph)
+            out.push_back("pantograph " + std::to_string(i + 1) + ": " +
+                          std::to_string(c.train[i].type.masses.size()) +
+                          " masses are more than the limit of " +
+                          std::to_string(kMaxMassesPerPantograph) + ".");
+    for (std::size_t k = 0; k < c.catenaries.size() && k < kMaxCatenaries; ++k) {
+        const Catenary& cat = c.catenaries[k];
+        const std::string where = "catenary " + std::to_string(k + 1);
+        if (cat.spans.size() > kMaxSpansPerCatenary)
+            out.push_back(where + ": " + std::to_string(cat.spans.size()) +
+                          " spans are more than the limit of " +
+                          std::to_string(kMaxSpansPerCatenary) + ".");
+        std::size_t crowded = 0, crowdedStitches = 0;  // spans over a limit
+        for (std::size_t i = 0; i < cat.spans.size(); ++i) {
+            const Span& s = cat.spans[i];
+            const std::string sw = where + ", span " + std::to_string(i + 1);
+            if (s.droppers.size() > kMaxDroppersPerSpan && ++crowded <= 3)
+                out.push_back(sw + ": " + std::to_string(s.droppers.size()) +
+                              " droppers are more than the limit of " +
+                              std::to_string(kMaxDroppersPerSpan) + " per span.");
+            if (s.start.stitchWire && s.start.stitchWire->droppers.size() > kMaxStitchDroppers &&
+                ++crowdedStitches <= 3)
+                out.push_back(
+                    sw + " start support: " + std::to_string(s.start.stitchWire->droppers.size()) +
+                    " stitch droppers are more than the limit of " +
+                    std::to_string(kMaxStitchDroppers) + " per stitch wire.");
+        }
+        if (cat.lastSupport.stitchWire &&
+            cat.lastSupport.stitchWire->droppers.size() > kMaxStitchDroppers)
+            out.push_back(where + " last support: " +
+                          std::to_string(cat.lastSupport.stitchWire->droppers.size()) +
+                          " stitch droppers are more than the limit of " +
+                          std::to_string(kMaxStitchDroppers) + " per stitch wire.");
+        const std::size_t rest = crowded - std::min<std::size_t>(crowded, 3) + crowdedStitches -
+                                 std::min<std::size_t>(crowdedStitches, 3);
+        if (rest > 0)
+            out.push_back(where + ": " + std::to_string(rest) +
+                          " more spans are over the limits of droppers.");
+    }
+    return out;
+}
+
+std::vector<std::string> capProblems(std::vector<std::string> problems) {
+    if (problems.size() <= limits::kMaxProblemsListed + 1)  // never "1 more problems"
+        return problems;
+    const std::size_t rest = problems.size() - limits::kMaxProblemsListed;
+    problems.resize(limits::kMaxProblemsListed);
+    problems.push_back("… and " + std::to_string(rest) + " more problems.");
+    return problems;
+}
+
+std::vector<std::string> validateCase(const SimulationCase& c) {
+    // Over a size limit: nothing else is looked at (the per-item checks are the unbounded part).
+    auto sizes = validateSizes(c);
+    if (!sizes.empty())
+        return sizes;
+    return capProblems(validateCaseItems(c));
 }
 
 std::vector<std::string> caseWarnings(const SimulationCase& c) {

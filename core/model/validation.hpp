@@ -22,6 +22,28 @@ class RunError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// Bounded work: the sizes a case may have, from this one place (the case reader, the catalogue,
+// the GUI editor and the study expansion all go through validateCase; the study's run count is
+// study::kMaxRuns = kMaxStudyRuns). A case over one of them is refused with one sentence per
+// limit, before any per-item check (a 200 000-dropper span gives one line, not 200 000).
+namespace limits {
+inline constexpr std::size_t kMaxCatenaries = 2;
+inline constexpr std::size_t kMaxPantographs = 4;
+inline constexpr std::size_t kMaxMassesPerPantograph = 10;
+inline constexpr std::size_t kMaxSpansPerCatenary = 2000;
+inline constexpr std::size_t kMaxDroppersPerSpan = 50;
+inline constexpr std::size_t kMaxStitchDroppers = 10;  // per stitch wire
+inline constexpr int kMaxStudyRuns = 100000;           // points × samples of a study
+// Messages: at most this many problems are listed, then "… and N more problems."
+inline constexpr std::size_t kMaxProblemsListed = 20;
+}  // namespace limits
+
+// The sizes of `c` over the limits above, one sentence each; empty when within all of them.
+std::vector<std::string> validateSizes(const SimulationCase& c);
+
+// `problems` cut to the first limits::kMaxProblemsListed, followed by "… and N more problems."
+std::vector<std::string> capProblems(std::vector<std::string> problems);
+
 std::vector<std::string> validateCatenary(const Catenary& c, const std::string& where);
 std::vector<std::string> validatePantograph(const PantographType& p, const std::string& where);
 // Two catenaries with overlapped spans: catenary 2 starts at a support of catenary 1 and runs on

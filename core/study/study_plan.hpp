@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "model/validation.hpp"
 #include "study/study_definition.hpp"
 
 namespace catenaria::study {
@@ -32,6 +33,6 @@ std::vector<std::string> validateStudy(const StudyDefinition& d);
 // computed as from + k·step so that no rounding accumulates.
 std::vector<double> rangeValues(double from, double to, double step);
 
-inline constexpr int kMaxRuns = 100000;
+inline constexpr int kMaxRuns = limits::kMaxStudyRuns;  // model/validation.hpp
 
 }  // namespace catenaria::study

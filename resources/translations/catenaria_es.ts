@@ -9,6 +9,25 @@
     </message>
 </context>
 <context>
+    <name>AsBuiltCsv</name>
+    <message>
+        <source>catenary</source>
+        <translation>catenaria</translation>
+    </message>
+    <message>
+        <source>span</source>
+        <translation>vano</translation>
+    </message>
+    <message>
+        <source>dropper</source>
+        <translation>péndola</translation>
+    </message>
+    <message>
+        <source>stitch support</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>catenaria::ui::CaseEditor</name>
     <message>
         <source>General</source>
@@ -342,6 +361,14 @@
         <translation>flecha previa [m]</translation>
     </message>
     <message>
+        <source>dropper length as cut [m]</source>
+        <translation>longitud de la péndola tal como se cortó [m]</translation>
+    </message>
+    <message>
+        <source>statics (design or as built)</source>
+        <translation>estática (de proyecto o de la línea construida)</translation>
+    </message>
+    <message>
         <source>dropper position in the span [m]</source>
         <translation>posición de la péndola en el vano [m]</translation>
     </message>
@@ -642,6 +669,14 @@
         <translation>%1 se barre dos veces.</translation>
     </message>
     <message>
+        <source>%1 last support: %2 stitch droppers are more than the limit of %3 per stitch wire.</source>
+        <translation>%1, último apoyo: %2 péndolas de la Y superan el límite de %3 por péndola en Y.</translation>
+    </message>
+    <message>
+        <source>%1 start support: %2 stitch droppers are more than the limit of %3 per stitch wire.</source>
+        <translation>%1, apoyo inicial: %2 péndolas de la Y superan el límite de %3 por péndola en Y.</translation>
+    </message>
+    <message>
         <source>%1%2&quot; must be within 0…1 m.</source>
         <translation>%1%2" debe estar entre 0 y 1 m.</translation>
     </message>
@@ -658,8 +693,20 @@
         <translation>%1, rigidez %2: no puede ser negativa.</translation>
     </message>
     <message>
+        <source>%1: %2 droppers are more than the limit of %3 per span.</source>
+        <translation>%1: %2 péndolas superan el límite de %3 por vano.</translation>
+    </message>
+    <message>
+        <source>%1: %2 more spans are over the limits of droppers.</source>
+        <translation>%1: %2 vanos más superan los límites de péndolas.</translation>
+    </message>
+    <message>
         <source>%1: %2 must not be negative.</source>
         <translation>%1: %2 no puede ser negativo.</translation>
+    </message>
+    <message>
+        <source>%1: %2 spans are more than the limit of %3.</source>
+        <translation>%1: %2 vanos superan el límite de %3.</translation>
     </message>
     <message>
         <source>%1: Rayleigh α must not be negative.</source>
@@ -838,6 +885,22 @@
         <translation>%1: la fuerza aerodinámica actúa sobre una masa que no existe.</translation>
     </message>
     <message>
+        <source>%1: the as-built line has no static equilibrium: with the droppers that are slack a wire is held by nothing; check the cut lengths.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the as-built statics did not reach equilibrium (relative residual %2); check the cut lengths.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the as-built statics found no equilibrium (the set of slack droppers does not settle); check the cut lengths.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the as-built statics gave heights that are not finite numbers; check the cut lengths and the line&apos;s tensions.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>%1: the catenary has no spans.</source>
         <translation>%1: la catenaria no tiene vanos.</translation>
     </message>
@@ -852,6 +915,14 @@
     <message>
         <source>%1: the head suspension k_E must be positive.</source>
         <translation>%1: la suspensión del cabezal k_E debe ser positiva.</translation>
+    </message>
+    <message>
+        <source>%1: the length as cut must be within (0, %2) m (got %3 m).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the length as cut must be within (0, 20) m (got %2 m).</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1: the lowest mass needs a positive spring to the roof.</source>
@@ -1022,6 +1093,10 @@
         <translation>pantógrafo %1, rigidez %2: debe ser positiva para la fuerza estática a la altura de trabajo.</translation>
     </message>
     <message>
+        <source>pantograph %1: %2 masses are more than the limit of %3.</source>
+        <translation>pantógrafo %1: %2 masas superan el límite de %3.</translation>
+    </message>
+    <message>
         <source>pantograph %1: a line of two catenaries needs two contact elements on the head (one per contact wire, eq. 16).</source>
         <translation>pantógrafo %1: una línea de dos catenarias necesita dos elementos de contacto en el cabezal (uno por hilo de contacto, ec. 16).</translation>
     </message>
@@ -1078,8 +1153,8 @@
         <translation>cálculo: el intervalo de salida no puede ser negativo (es %1 s).</translation>
     </message>
     <message>
-        <source>solver: penalty contact stiffness must be positive (got %1 N/m).</source>
-        <translation>cálculo: la rigidez de contacto por penalización debe ser positiva (es %1 N/m).</translation>
+        <source>solver: penalty contact stiffness must be within [%1, %2] N/m (got %3 N/m).</source>
+        <translation>cálculo: la rigidez de contacto por penalización debe estar en [%1, %2] N/m (es %3 N/m).</translation>
     </message>
     <message>
         <source>solver: snapshot rate must not be negative (got %1 1/s).</source>
@@ -1192,6 +1267,10 @@
     <message>
         <source>train: the case has no pantograph.</source>
         <translation>tren: el caso no tiene ningún pantógrafo.</translation>
+    </message>
+    <message>
+        <source>… and %1 more problems.</source>
+        <translation>… y %1 problemas más.</translation>
     </message>
     <message numerus="yes">
         <source> (and %n more problem(s))</source>
@@ -3750,6 +3829,10 @@ sus resultados aparecerán aquí.</translation>
         <translation>la copia de seguridad necesita un nombre de fichero.</translation>
     </message>
     <message>
+        <source>%1 is a symbolic link; choose a plain file for the backup.</source>
+        <translation>%1 es un enlace simbólico; elija un fichero normal para la copia de seguridad.</translation>
+    </message>
+    <message>
         <source>%1 exists already; choose a new file for the backup.</source>
         <translation>%1 ya existe; elija un fichero nuevo para la copia de seguridad.</translation>
     </message>
@@ -5567,6 +5650,101 @@ de la Y</translation>
     <message>
         <source>%1 warnings (the case can still be run):</source>
         <translation>%1 avisos (el caso se puede calcular igualmente):</translation>
+    </message>
+</context>
+<context>
+    <name>catenaria::db</name>
+    <message>
+        <source>%1: cannot be read (%2).</source>
+        <translation>%1: no se puede leer (%2).</translation>
+    </message>
+    <message>
+        <source>%1, line %2: the file has more than a million rows.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the file is empty (it needs a header line naming the columns).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the dropper schedule could not be written to %1 (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the header must name the columns span, dropper and length_m (the dropper&apos;s length as cut, in m).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, line %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the %1 number is missing.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the %1 number &quot;%2&quot; is not a whole number from 1 on.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the length &quot;%1&quot; is not a length in m within (0, 20).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the file has no dropper rows.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the case has no catenary %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>catenary %1 has no support %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>support %1 of catenary %2 has no stitch dropper %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>catenary %1 has no span %2 (it has %3).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>span %1 of catenary %2 has no dropper %3 (it has %4).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the header must name the columns position_m and height_m (the contact-wire height in m along the track).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the catenary number &quot;%1&quot; is not a whole number from 1 on.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the position &quot;%1&quot; is not a number in m.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the height &quot;%1&quot; is not a contact-wire height in m within (0, 20).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the position %1 m does not follow the previous one (%2 m): positions must increase.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the profile needs at least two points.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, line %2: the case has no catenary %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: catenary %2, span %3, dropper %4 at %5 m lies outside the measured stretch (%6 – %7 m).</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

@@ -2,32 +2,16 @@
 
 #include <QDir>
 #include <QFileInfo>
-#include <QRegularExpression>
 #include <QSettings>
 #include <QStandardPaths>
 
+#include "db/safe_name.hpp"
 #include "ui/language.hpp"
 
 namespace catenaria::ui {
 
 QString portableFileName(const QString& name) {
-    QString out;
-    for (const QChar ch : name)
-        out += ch.unicode() < 32 || QStringLiteral("/\\:*?\"<>|").contains(ch) ? QChar('-') : ch;
-    out = out.simplified();
-    // Windows drops trailing dots and spaces, and a leading dot hides a file on Unix.
-    while (!out.isEmpty() && (out.front() == '.' || out.front() == ' '))
-        out.remove(0, 1);
-    while (!out.isEmpty() && (out.back() == '.' || out.back() == ' '))
-        out.chop(1);
-    if (out.size() > 180)
-        out = out.left(180).trimmed();
-    static const QRegularExpression reserved(
-        QStringLiteral("^(CON|PRN|AUX|NUL|COM[1-9]|LPT[1-9])$"),
-        QRegularExpression::CaseInsensitiveOption);
-    if (reserved.match(out).hasMatch())
-        out += '_';
-    return out.isEmpty() ? QStringLiteral("export") : out;
+    return db::safePathName(name, QStringLiteral("export"));
 }
 
 QString exportFileName(const QString& caseName, double speedKmh, const QString& what,
