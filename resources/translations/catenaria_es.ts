@@ -9,25 +9,6 @@
     </message>
 </context>
 <context>
-    <name>AsBuiltCsv</name>
-    <message>
-        <source>catenary</source>
-        <translation>catenaria</translation>
-    </message>
-    <message>
-        <source>span</source>
-        <translation>vano</translation>
-    </message>
-    <message>
-        <source>dropper</source>
-        <translation>péndola</translation>
-    </message>
-    <message>
-        <source>stitch support</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
     <name>catenaria::ui::CaseEditor</name>
     <message>
         <source>General</source>
@@ -558,6 +539,26 @@
         <source>%1 %2 of %3 FAIL</source>
         <translation>%1 %2 de %3 NO CUMPLEN</translation>
     </message>
+    <message>
+        <source>pantograph %1 governs</source>
+        <translation>gobierna el pantógrafo %1</translation>
+    </message>
+    <message>
+        <source>run settings (cells that differ from run 1 marked ≠)</source>
+        <translation>ajustes del cálculo (marcadas ≠ las celdas que difieren del cálculo 1)</translation>
+    </message>
+    <message>
+        <source>%1 differs from run 1 (%2).</source>
+        <translation>%1 difiere del cálculo 1 (%2).</translation>
+    </message>
+    <message>
+        <source>≠ run 1</source>
+        <translation>≠ cálculo 1</translation>
+    </message>
+    <message>
+        <source>same</source>
+        <translation>igual</translation>
+    </message>
 </context>
 <context>
     <name>CoreLocation</name>
@@ -886,19 +887,19 @@
     </message>
     <message>
         <source>%1: the as-built line has no static equilibrium: with the droppers that are slack a wire is held by nothing; check the cut lengths.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la línea construida no tiene equilibrio estático: con las péndolas que quedan flojas un hilo no lo sostiene nada; revise las longitudes de corte.</translation>
     </message>
     <message>
         <source>%1: the as-built statics did not reach equilibrium (relative residual %2); check the cut lengths.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la estática de la línea construida no alcanzó el equilibrio (residuo relativo %2); revise las longitudes de corte.</translation>
     </message>
     <message>
         <source>%1: the as-built statics found no equilibrium (the set of slack droppers does not settle); check the cut lengths.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la estática de la línea construida no encontró equilibrio (el conjunto de péndolas flojas no se estabiliza); revise las longitudes de corte.</translation>
     </message>
     <message>
         <source>%1: the as-built statics gave heights that are not finite numbers; check the cut lengths and the line&apos;s tensions.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la estática de la línea construida dio alturas que no son números finitos; revise las longitudes de corte y las tensiones de la línea.</translation>
     </message>
     <message>
         <source>%1: the catenary has no spans.</source>
@@ -918,11 +919,11 @@
     </message>
     <message>
         <source>%1: the length as cut must be within (0, %2) m (got %3 m).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la longitud de corte debe estar en (0, %2) m (es %3 m).</translation>
     </message>
     <message>
         <source>%1: the length as cut must be within (0, 20) m (got %2 m).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la longitud de corte debe estar en (0, 20) m (es %2 m).</translation>
     </message>
     <message>
         <source>%1: the lowest mass needs a positive spring to the roof.</source>
@@ -2525,8 +2526,16 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>%1   t = %2 s   x = %3 m   exageración vertical × %4</translation>
     </message>
     <message>
+        <source>contact force of each pantograph, filtered [N], along the line:</source>
+        <translation>fuerza de contacto de cada pantógrafo, filtrada [N], a lo largo de la línea:</translation>
+    </message>
+    <message>
         <source>contact force of pantograph 1, filtered [N] along the line</source>
         <translation>fuerza de contacto del pantógrafo 1, filtrada [N] a lo largo de la línea</translation>
+    </message>
+    <message>
+        <source>pantograph %1</source>
+        <translation>pantógrafo %1</translation>
     </message>
     <message>
         <source>Catalogue — %1</source>
@@ -2621,6 +2630,10 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>Distribución de fuerzas en la ventana de evaluación</translation>
     </message>
     <message>
+        <source>pantograph %1 of %2</source>
+        <translation>pantógrafo %1 de %2</translation>
+    </message>
+    <message>
         <source>contact force, filtered [N]</source>
         <translation>fuerza de contacto filtrada [N]</translation>
     </message>
@@ -2629,8 +2642,12 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>densidad de probabilidad [1/N]</translation>
     </message>
     <message>
-        <source>pantograph 1, %1 samples</source>
-        <translation>pantógrafo 1, %1 muestras</translation>
+        <source>Pantograph %1 never crossed the evaluation window: no distribution.</source>
+        <translation>El pantógrafo %1 nunca cruzó la ventana de evaluación: sin distribución.</translation>
+    </message>
+    <message>
+        <source>pantograph %1, %2 samples</source>
+        <translation>pantógrafo %1, %2 muestras</translation>
     </message>
     <message>
         <source>normal fit: Fm %1 N, σ %2 N</source>
@@ -2647,10 +2664,6 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
     <message>
         <source>contact point above its static height [mm]</source>
         <translation>punto de contacto sobre su altura estática [mm]</translation>
-    </message>
-    <message>
-        <source>pantograph %1</source>
-        <translation>pantógrafo %1</translation>
     </message>
     <message>
         <source>Position / time</source>
@@ -2677,8 +2690,8 @@ Estimación: %2 pasos de tiempo de %3 ms, %4 incógnitas, unos %5 de memoria y %
         <translation>pantógrafo %1, masa %2</translation>
     </message>
     <message>
-        <source>contact-wire uplift at support x = %1 m</source>
-        <translation>elevación del hilo de contacto en el apoyo x = %1 m</translation>
+        <source>uplift at the support x = %1 m</source>
+        <translation>elevación en el apoyo x = %1 m</translation>
     </message>
     <message>
         <source>position along the line [m]</source>
@@ -3301,6 +3314,22 @@ sus resultados aparecerán aquí.</translation>
         <translation>%1.%2 %3</translation>
     </message>
     <message>
+        <source>all its %1 checks pass</source>
+        <translation>sus %1 comprobaciones cumplen</translation>
+    </message>
+    <message>
+        <source>%1 of its %2 checks FAIL</source>
+        <translation>%1 de sus %2 comprobaciones NO CUMPLEN</translation>
+    </message>
+    <message>
+        <source>; it governs the verdict</source>
+        <translation>; gobierna el dictamen</translation>
+    </message>
+    <message>
+        <source>Figure %1.%2.%3 — Pantograph %4: %5 Fm %6 N, σ %7 N (%8).</source>
+        <translation>Figura %1.%2.%3 — Pantógrafo %4: %5 Fm %6 N, σ %7 N (%8).</translation>
+    </message>
+    <message>
         <source>Project</source>
         <translation>Proyecto</translation>
     </message>
@@ -3569,8 +3598,8 @@ sus resultados aparecerán aquí.</translation>
         <translation>%1 — punto de contacto, pantógrafo %2</translation>
     </message>
     <message>
-        <source>%1 — pantograph 1, Fm %2 N, σ %3 N</source>
-        <translation>%1 — pantógrafo 1, Fm %2 N, σ %3 N</translation>
+        <source>%1 — pantograph %2, Fm %3 N, σ %4 N</source>
+        <translation>%1 — pantógrafo %2, Fm %3 N, σ %4 N</translation>
     </message>
     <message>
         <source>%1 — pantograph %2</source>
@@ -3579,6 +3608,74 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>%1 — pantograph %2 head</source>
         <translation>%1 — pantógrafo %2, cabeza</translation>
+    </message>
+    <message>
+        <source>explicit central differences, lumped mass</source>
+        <translation>diferencias centrales explícitas, masa concentrada</translation>
+    </message>
+    <message>
+        <source>lumped mass</source>
+        <translation>masa concentrada</translation>
+    </message>
+    <message>
+        <source>consistent mass</source>
+        <translation>masa consistente</translation>
+    </message>
+    <message>
+        <source>implicit Newmark (average acceleration), %1</source>
+        <translation>Newmark implícito (aceleración media), %1</translation>
+    </message>
+    <message>
+        <source>implicit HHT-α, α = %1, %2</source>
+        <translation>HHT-α implícito, α = %1, %2</translation>
+    </message>
+    <message>
+        <source>automatic: %1 ms</source>
+        <translation>automático: %1 ms</translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation>automático</translation>
+    </message>
+    <message>
+        <source>off (the whole line integrated)</source>
+        <translation>desactivada (se integra toda la línea)</translation>
+    </message>
+    <message>
+        <source>on: lengths by the wave rule, reflection left ε = %1 %</source>
+        <translation>activada: longitudes según la regla de la onda, reflexión residual ε = %1 %</translation>
+    </message>
+    <message>
+        <source>by the wave rule</source>
+        <translation>según la regla de la onda</translation>
+    </message>
+    <message>
+        <source>on: %1 ahead, %2 behind, reflection left ε = %3 %</source>
+        <translation>activada: %1 por delante, %2 por detrás, reflexión residual ε = %3 %</translation>
+    </message>
+    <message>
+        <source>penalty, %1 N/m</source>
+        <translation>penalización, %1 N/m</translation>
+    </message>
+    <message>
+        <source>low-pass filter</source>
+        <translation>filtro paso bajo</translation>
+    </message>
+    <message>
+        <source>0–%1 Hz</source>
+        <translation>0–%1 Hz</translation>
+    </message>
+    <message>
+        <source>%1–%2 m</source>
+        <translation>%1–%2 m</translation>
+    </message>
+    <message>
+        <source>uplift evaluated at</source>
+        <translation>elevación evaluada en</translation>
+    </message>
+    <message>
+        <source>no support</source>
+        <translation>ningún apoyo</translation>
     </message>
     <message>
         <source>Speed (km/h)</source>
@@ -3683,6 +3780,106 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>video: cancelled.</source>
         <translation>vídeo: cancelado.</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read (%2).</source>
+        <translation>%1: no se puede leer (%2).</translation>
+    </message>
+    <message>
+        <source>%1, line %2: the file has more than a million rows.</source>
+        <translation>%1, línea %2: el archivo tiene más de un millón de filas.</translation>
+    </message>
+    <message>
+        <source>%1: the file is empty (it needs a header line naming the columns).</source>
+        <translation>%1: el archivo está vacío (necesita una línea de cabecera con los nombres de las columnas).</translation>
+    </message>
+    <message>
+        <source>the dropper schedule could not be written to %1 (%2).</source>
+        <translation>no se pudo escribir el despiece de péndolas en %1 (%2).</translation>
+    </message>
+    <message>
+        <source>%1: the header must name the columns span, dropper and length_m (the dropper&apos;s length as cut, in m).</source>
+        <translation>%1: la cabecera debe nombrar las columnas span, dropper y length_m (la longitud de corte de la péndola, en m).</translation>
+    </message>
+    <message>
+        <source>%1, line %2: %3</source>
+        <translation>%1, línea %2: %3</translation>
+    </message>
+    <message>
+        <source>the %1 number is missing.</source>
+        <translation>falta el número de %1.</translation>
+    </message>
+    <message>
+        <source>the %1 number &quot;%2&quot; is not a whole number from 1 on.</source>
+        <translation>el número de %1 «%2» no es un entero a partir de 1.</translation>
+    </message>
+    <message>
+        <source>catenary</source>
+        <translation>catenaria</translation>
+    </message>
+    <message>
+        <source>stitch support</source>
+        <translation>soporte del atirantado</translation>
+    </message>
+    <message>
+        <source>the length &quot;%1&quot; is not a length in m within (0, 20).</source>
+        <translation>la longitud «%1» no es una longitud en m dentro de (0, 20).</translation>
+    </message>
+    <message>
+        <source>%1: the file has no dropper rows.</source>
+        <translation>%1: el archivo no tiene filas de péndolas.</translation>
+    </message>
+    <message>
+        <source>the case has no catenary %1.</source>
+        <translation>el caso no tiene catenaria %1.</translation>
+    </message>
+    <message>
+        <source>catenary %1 has no support %2.</source>
+        <translation>la catenaria %1 no tiene soporte %2.</translation>
+    </message>
+    <message>
+        <source>support %1 of catenary %2 has no stitch dropper %3.</source>
+        <translation>el soporte %1 de la catenaria %2 no tiene péndola de atirantado %3.</translation>
+    </message>
+    <message>
+        <source>catenary %1 has no span %2 (it has %3).</source>
+        <translation>la catenaria %1 no tiene vano %2 (tiene %3).</translation>
+    </message>
+    <message>
+        <source>span %1 of catenary %2 has no dropper %3 (it has %4).</source>
+        <translation>el vano %1 de la catenaria %2 no tiene péndola %3 (tiene %4).</translation>
+    </message>
+    <message>
+        <source>%1: the header must name the columns position_m and height_m (the contact-wire height in m along the track).</source>
+        <translation>%1: la cabecera debe nombrar las columnas position_m y height_m (la altura del hilo de contacto en m a lo largo de la vía).</translation>
+    </message>
+    <message>
+        <source>the catenary number &quot;%1&quot; is not a whole number from 1 on.</source>
+        <translation>el número de catenaria «%1» no es un entero a partir de 1.</translation>
+    </message>
+    <message>
+        <source>the position &quot;%1&quot; is not a number in m.</source>
+        <translation>la posición «%1» no es un número en m.</translation>
+    </message>
+    <message>
+        <source>the height &quot;%1&quot; is not a contact-wire height in m within (0, 20).</source>
+        <translation>la altura «%1» no es una altura del hilo de contacto en m dentro de (0, 20).</translation>
+    </message>
+    <message>
+        <source>the position %1 m does not follow the previous one (%2 m): positions must increase.</source>
+        <translation>la posición %1 m no sigue a la anterior (%2 m): las posiciones deben crecer.</translation>
+    </message>
+    <message>
+        <source>%1: the profile needs at least two points.</source>
+        <translation>%1: el perfil necesita al menos dos puntos.</translation>
+    </message>
+    <message>
+        <source>%1, line %2: the case has no catenary %3.</source>
+        <translation>%1, línea %2: el caso no tiene catenaria %3.</translation>
+    </message>
+    <message>
+        <source>%1: catenary %2, span %3, dropper %4 at %5 m lies outside the measured stretch (%6 – %7 m).</source>
+        <translation>%1: la catenaria %2, vano %3, péndola %4 en %5 m queda fuera del tramo medido (%6 – %7 m).</translation>
     </message>
     <message>
         <source>%1 &quot;%2&quot; is already in the catalogue with other values; give the new one another name.</source>
@@ -3899,10 +4096,6 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>%1: is damaged (its pages cannot be read as a database); %2</source>
         <translation>%1: está dañado (sus páginas no se pueden leer como base de datos); %2</translation>
-    </message>
-    <message>
-        <source>%1: cannot be read (%2).</source>
-        <translation>%1: no se puede leer (%2).</translation>
     </message>
     <message>
         <source>%1: is an empty SQLite database, not a Catenaria catalogue; %2</source>
@@ -4266,6 +4459,14 @@ sus resultados aparecerán aquí.</translation>
         <translation>Resultados</translation>
     </message>
     <message>
+        <source>The pantograph whose contact force distribution is shown; after a run, the one that governs the verdict.</source>
+        <translation>El pantógrafo cuya distribución de la fuerza de contacto se muestra; tras un cálculo, el que gobierna el dictamen.</translation>
+    </message>
+    <message>
+        <source>Distribution of the contact force of</source>
+        <translation>Distribución de la fuerza de contacto del</translation>
+    </message>
+    <message>
         <source>quantity</source>
         <translation>magnitud</translation>
     </message>
@@ -4374,6 +4575,14 @@ sus resultados aparecerán aquí.</translation>
         <translation>resultado anterior de este caso</translation>
     </message>
     <message>
+        <source>pantograph %1 (governs the verdict)</source>
+        <translation>pantógrafo %1 (gobierna el dictamen)</translation>
+    </message>
+    <message>
+        <source>pantograph %1</source>
+        <translation>pantógrafo %1</translation>
+    </message>
+    <message>
         <source>Case</source>
         <translation>Caso</translation>
     </message>
@@ -4414,16 +4623,8 @@ sus resultados aparecerán aquí.</translation>
         <translation>%1. %2 — %3 m detrás del primero, fuerza estática %4 N</translation>
     </message>
     <message>
-        <source>Run</source>
-        <translation>Recorrido</translation>
-    </message>
-    <message>
-        <source>from %1 m to %2 m, evaluation window %3–%4 m, filter 0–%5 Hz</source>
-        <translation>de %1 m a %2 m, ventana de evaluación %3–%4 m, filtro 0–%5 Hz</translation>
-    </message>
-    <message>
-        <source>time step %1 ms, elements ≤ %2 m</source>
-        <translation>paso de tiempo %1 ms, elementos ≤ %2 m</translation>
+        <source>Run settings</source>
+        <translation>Ajustes del cálculo</translation>
     </message>
     <message>
         <source>Export diagram</source>
@@ -4461,12 +4662,20 @@ sus resultados aparecerán aquí.</translation>
         <translation>línea</translation>
     </message>
     <message>
+        <source>settings that differ between this case&apos;s runs</source>
+        <translation>ajustes que difieren entre los cálculos de este caso</translation>
+    </message>
+    <message>
         <source>Every stored result of every case in the catalogue, newest first. Tick the runs to draw over the one shown, on every diagram and in the comparison table; untick to remove them.</source>
         <translation>Todos los resultados guardados de todos los casos del catálogo, el más reciente primero. Marque los cálculos que quiera dibujar sobre el mostrado, en cada diagrama y en la tabla comparativa; desmárquelos para quitarlos.</translation>
     </message>
     <message>
         <source>Run %1, computed in %2 s</source>
         <translation>Cálculo %1, calculado en %2 s</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
     </message>
 </context>
 <context>
@@ -5533,6 +5742,22 @@ de la Y</translation>
 <context>
     <name>Verdict</name>
     <message>
+        <source>maximum</source>
+        <translation>máximo</translation>
+    </message>
+    <message>
+        <source>minimum</source>
+        <translation>mínimo</translation>
+    </message>
+    <message>
+        <source>uplift</source>
+        <translation>elevación</translation>
+    </message>
+    <message>
+        <source>loss of contact</source>
+        <translation>pérdida de contacto</translation>
+    </message>
+    <message>
         <source>mean contact force Fm [N]</source>
         <translation>fuerza de contacto media Fm [N]</translation>
     </message>
@@ -5621,6 +5846,26 @@ de la Y</translation>
         <translation>Sin evaluar, pues nunca cruzó la ventana de evaluación: pantógrafo %1.</translation>
     </message>
     <message>
+        <source>%1 %2 %3 against %4 (%5 % of its limit)</source>
+        <translation>%1 %2 %3 frente a %4 (%5 % de su límite)</translation>
+    </message>
+    <message>
+        <source>all its %1 checks pass</source>
+        <translation>sus %1 comprobaciones cumplen</translation>
+    </message>
+    <message>
+        <source>%1 of its %2 checks FAIL</source>
+        <translation>%1 de sus %2 comprobaciones NO CUMPLEN</translation>
+    </message>
+    <message>
+        <source>Pantograph %1 governs: %2.</source>
+        <translation>Gobierna el pantógrafo %1: %2.</translation>
+    </message>
+    <message>
+        <source>Pantograph %1 governs: %2; %3.</source>
+        <translation>Gobierna el pantógrafo %1: %2; %3.</translation>
+    </message>
+    <message>
         <source>EN 50318:2002 reference case: its accepted ranges and the EN 50367 / TSI criteria</source>
         <translation>Caso de referencia de la EN 50318:2002: sus intervalos admitidos y los criterios EN 50367 / ETI</translation>
     </message>
@@ -5650,101 +5895,6 @@ de la Y</translation>
     <message>
         <source>%1 warnings (the case can still be run):</source>
         <translation>%1 avisos (el caso se puede calcular igualmente):</translation>
-    </message>
-</context>
-<context>
-    <name>catenaria::db</name>
-    <message>
-        <source>%1: cannot be read (%2).</source>
-        <translation>%1: no se puede leer (%2).</translation>
-    </message>
-    <message>
-        <source>%1, line %2: the file has more than a million rows.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: the file is empty (it needs a header line naming the columns).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the dropper schedule could not be written to %1 (%2).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: the header must name the columns span, dropper and length_m (the dropper&apos;s length as cut, in m).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1, line %2: %3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the %1 number is missing.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the %1 number &quot;%2&quot; is not a whole number from 1 on.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the length &quot;%1&quot; is not a length in m within (0, 20).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: the file has no dropper rows.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the case has no catenary %1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>catenary %1 has no support %2.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>support %1 of catenary %2 has no stitch dropper %3.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>catenary %1 has no span %2 (it has %3).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>span %1 of catenary %2 has no dropper %3 (it has %4).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: the header must name the columns position_m and height_m (the contact-wire height in m along the track).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the catenary number &quot;%1&quot; is not a whole number from 1 on.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the position &quot;%1&quot; is not a number in m.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the height &quot;%1&quot; is not a contact-wire height in m within (0, 20).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the position %1 m does not follow the previous one (%2 m): positions must increase.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: the profile needs at least two points.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1, line %2: the case has no catenary %3.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: catenary %2, span %3, dropper %4 at %5 m lies outside the measured stretch (%6 – %7 m).</source>
-        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
