@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QRandomGenerator>
 #include <QSqlRecord>
@@ -138,6 +139,73 @@ QString rowLabel(const QString& table, const QSqlRecord& rec, const QVariant& la
 
 QString unchanged() {
     return QObject::tr("the file was left as it is.");
+}
+
+// The expressions of the CHECK constraints in a CREATE TABLE statement (column and table
+// constraints), skipping comments and quoted text. SQLite verifies them on writes only (and
+// PRAGMA integrity_check skips them on a read-only connection), so rows written by other tools
+// with checks ignored are found by evaluating these at open.
+QStringList checkExpressions(const QString& sql) {
+    QStringList out;
+    const qsizetype n = sql.size();
+    auto skipQuoted = [&](qsizetype i) {  // i at a quote: index after its closing quote
+        const QChar q = sql[i];
+        for (++i; i < n; ++i)
+            if (sql[i] == q) {
+                if (i + 1 < n && sql[i + 1] == q)
+                    ++i;  // a doubled quote inside
+                else
+                    return i + 1;
+            }
+        return n;
+    };
+    for (qsizetype i = 0; i < n;) {
+        const QChar ch = sql[i];
+        if (ch == '-' && i + 1 < n && sql[i + 1] == '-') {
+            while (i < n && sql[i] != '\n')
+                ++i;
+        } else if (ch == '\'' || ch == '"' || ch == '`') {
+            i = skipQuoted(i);
+        } else if ((i == 0 || !(sql[i - 1].isLetterOrNumber() || sql[i - 1] == '_')) &&
+                   sql.mid(i, 5).compare(QLatin1String("CHECK"), Qt::CaseInsensitive) == 0 &&
+                   (i + 5 >= n || !(sql[i + 5].isLetterOrNumber() || sql[i + 5] == '_'))) {
+            qsizetype j = i + 5;
+            while (j < n && sql[j].isSpace())
+                ++j;
+            if (j >= n || sql[j] != '(') {
+                i = j;
+                continue;
+            }
+            int depth = 1;
+            QString expr;
+            for (++j; j < n && depth > 0;) {
+                const QChar c = sql[j];
+                if (c == '\'' || c == '"' || c == '`') {
+                    const qsizetype k = skipQuoted(j);
+                    expr += sql.mid(j, k - j);
+                    j = k;
+                    continue;
+                }
+                if (c == '-' && j + 1 < n && sql[j + 1] == '-') {
+                    while (j < n && sql[j] != '\n')
+                        ++j;
+                    continue;
+                }
+                if (c == '(')
+                    ++depth;
+                else if (c == ')' && --depth == 0)
+                    break;
+                expr += c;
+                ++j;
+            }
+            if (depth == 0)
+                out << expr.simplified();
+            i = j + 1;
+        } else {
+            ++i;
+        }
+    }
+    return out;
 }
 
 }  // namespace
@@ -328,9 +396,21 @@ std::unique_ptr<Catalogue> Catalogue::openExisting(const QString& path, OpenMode
                           "%1 is write-protected (the file or its folder): it is open "
                           "read-only and changes cannot be saved.")
                           .arg(path);
-    // Every check below runs on a connection that cannot write.
-    if (!c->connect(path, true, error))
+    // Every check below runs on a connection that cannot write. SQLite may still create the
+    // -wal and -shm files of a WAL catalogue beside it: a refused file is left without them.
+    const bool hadWal = QFileInfo::exists(path + "-wal"), hadShm = QFileInfo::exists(path + "-shm");
+    const auto leaveAsFound = [&] {
+        c->disconnect();
+        const QFileInfo wal(path + "-wal");
+        if (!hadWal && wal.exists() && wal.size() == 0)
+            QFile::remove(wal.filePath());
+        if (!hadShm && !QFileInfo::exists(path + "-wal"))
+            QFile::remove(path + "-shm");
+    };
+    if (!c->connect(path, true, error)) {
+        leaveAsFound();
         return nullptr;
+    }
     int version = 0;
     try {
         QSqlQuery probe(c->m_db);
@@ -378,6 +458,7 @@ std::unique_ptr<Catalogue> Catalogue::openExisting(const QString& path, OpenMode
         if (!c->verify(version, &e))
             throw DbError{e + " " + QObject::tr("The file was left as it is.")};
     } catch (const DbError& e) {
+        leaveAsFound();
         fail(error, e.message, e.kind);
         return nullptr;
     }
@@ -602,6 +683,32 @@ bool Catalogue::verify(int version, QString* error) {
                 throw DbError{QObject::tr("%1: is damaged: %2 has a malformed %3 (not a JSON %4).")
                                   .arg(m_path, rowLabel(j.table, bad.record(), bad.value(0)),
                                        sql::fieldWords(j.column), j.type)};
+        }
+        // Every row keeps the CHECK constraints of its table (the file's own), e.g. no 0 m span.
+        std::vector<std::pair<QString, QString>> tableSql;
+        {
+            QSqlQuery ts = exec(m_db,
+                                "SELECT name, sql FROM sqlite_schema WHERE type = 'table' "
+                                "AND name NOT LIKE 'sqlite_%' AND sql LIKE '%CHECK%'");
+            while (ts.next())
+                tableSql.emplace_back(ts.value(0).toString(), ts.value(1).toString());
+        }
+        for (const auto& [table, createSql] : tableSql) {
+            const auto cols = actual.find(table);
+            const bool named = cols != actual.end() &&
+                               std::any_of(cols->second.begin(), cols->second.end(),
+                                           [](const Column& a) { return a.name == "name"; });
+            for (const QString& expr : checkExpressions(createSql)) {
+                QSqlQuery bad(m_db);
+                if (!bad.exec(QString("SELECT %1 FROM \"%2\" WHERE NOT (%3) LIMIT 1")
+                                  .arg(named ? "name" : "rowid", table, expr)))
+                    continue;  // not an expression this query can evaluate: SQLite's own checks
+                if (bad.next())
+                    throw DbError{
+                        QObject::tr("%1: is damaged: %2 breaks the catalogue's rule "
+                                    "%3.")
+                            .arg(m_path, rowLabel(table, bad.record(), bad.value(0)), expr)};
+            }
         }
         QSqlQuery fk = exec(m_db, "PRAGMA foreign_key_check");
         if (fk.next())

@@ -33,9 +33,9 @@ void validateStitchWires(const Catenary& c, const std::string& where,
                           "the first or last support).");
             continue;
         }
-        if (!std::isfinite(sw->tension) || sw->tension <= 0.0)
-            out.push_back(w + ": tension must be positive (got " + num(sw->tension) +
-                          " N; typically 2–4 kN).");
+        if (!std::isfinite(sw->tension) || sw->tension <= 0.0 || sw->tension >= 1.0e6)
+            out.push_back(w + ": tension must be positive and below 1e+06 N (got " +
+                          num(sw->tension) + " N; typically 2–4 kN).");
         if (!(sw->type.linearMass > 0.0) || sw->type.ei < 0.0)
             out.push_back(w + ": the wire type needs a positive linear mass and EI ≥ 0.");
         const double half = 0.5 * sw->length;

@@ -37,6 +37,7 @@ constexpr double kMaxTension = 1.0e6;           // N
 constexpr double kMaxWireMass = 20.0;           // kg/m
 constexpr double kMaxEi = 1.0e5;                // N·m²
 constexpr double kMaxSpeedKmh = 600.0;          // km/h
+constexpr double kMaxWindowLength = 1.0e6;      // m, the moving window's lengths
 constexpr double kMinPenaltyStiffness = 1.0e3;  // N/m, softer lets the head sink into the wire
 constexpr double kMaxStiffness = 1.0e8;         // N/m, springs, contact: stiffer than steel parts
 constexpr double kSupportTolerance = 0.01;      // m, an uplift point "at" a support
@@ -386,16 +387,16 @@ std::vector<std::string> validateCaseItems(const SimulationCase& c) {
         out.push_back(
             "solver: the moving window needs the implicit integrator; the explicit one cannot "
             "restart its half-step velocity when the window moves.");
-    if (!(w.ahead >= 0.0) || !finite(w.ahead))
+    if (!(w.ahead >= 0.0) || !(w.ahead < kMaxWindowLength))
         out.push_back(
             "solver: the moving window's length ahead of the leading pantograph (\"ahead_m\") "
-            "must be 0 for the wave rule or positive (got " +
-            num(w.ahead) + " m).");
-    if (!(w.behind >= 0.0) || !finite(w.behind))
+            "must be 0 for the wave rule or positive and below " +
+            num(kMaxWindowLength) + " m (got " + num(w.ahead) + " m).");
+    if (!(w.behind >= 0.0) || !(w.behind < kMaxWindowLength))
         out.push_back(
             "solver: the moving window's length behind the last pantograph (\"behind_m\") must "
-            "be 0 for the wave rule or positive (got " +
-            num(w.behind) + " m).");
+            "be 0 for the wave rule or positive and below " +
+            num(kMaxWindowLength) + " m (got " + num(w.behind) + " m).");
     if (!(w.attenuation > 0.0) || !(w.attenuation < 1.0))
         out.push_back(
             "solver: the moving window's attenuation (\"attenuation\", the amplitude fraction a "

@@ -874,12 +874,12 @@
         <translation>%1: la rigidez del brazo de atirantado no puede ser negativa (es %2 N/m).</translation>
     </message>
     <message>
-        <source>%1: tension must be positive (got %2 N; typically 2–4 kN).</source>
-        <translation>%1: la tensión debe ser positiva (es %2 N; lo habitual, 2–4 kN).</translation>
-    </message>
-    <message>
         <source>%1: tension must be positive and below %2 N (got %3 N).</source>
         <translation>%1: la tensión debe ser positiva y menor que %2 N (es %3 N).</translation>
+    </message>
+    <message>
+        <source>%1: tension must be positive and below 1e+06 N (got %2 N; typically 2–4 kN).</source>
+        <translation>%1: la tensión debe ser positiva e inferior a 1e+06 N (es %2 N; normalmente 2–4 kN).</translation>
     </message>
     <message>
         <source>%1: the aerodynamic force acts on a mass that does not exist.</source>
@@ -1174,12 +1174,12 @@
         <translation>cálculo: la atenuación de la ventana móvil ("attenuation", la fracción de amplitud que conserva una onda reflejada) debe estar en (0, 1) (es %1).</translation>
     </message>
     <message>
-        <source>solver: the moving window&apos;s length ahead of the leading pantograph (&quot;ahead_m&quot;) must be 0 for the wave rule or positive (got %1 m).</source>
-        <translation>cálculo: la longitud de la ventana móvil por delante del primer pantógrafo ("ahead_m") debe ser 0 para la regla de ondas o positiva (es %1 m).</translation>
+        <source>solver: the moving window&apos;s length ahead of the leading pantograph (&quot;ahead_m&quot;) must be 0 for the wave rule or positive and below %1 m (got %2 m).</source>
+        <translation>cálculo: la longitud de la ventana móvil por delante del primer pantógrafo ("ahead_m") debe ser 0 para la regla de ondas o positiva e inferior a %1 m (es %2 m).</translation>
     </message>
     <message>
-        <source>solver: the moving window&apos;s length behind the last pantograph (&quot;behind_m&quot;) must be 0 for the wave rule or positive (got %1 m).</source>
-        <translation>cálculo: la longitud de la ventana móvil por detrás del último pantógrafo ("behind_m") debe ser 0 para la regla de ondas o positiva (es %1 m).</translation>
+        <source>solver: the moving window&apos;s length behind the last pantograph (&quot;behind_m&quot;) must be 0 for the wave rule or positive and below %1 m (got %2 m).</source>
+        <translation>cálculo: la longitud de la ventana móvil por detrás del último pantógrafo ("behind_m") debe ser 0 para la regla de ondas o positiva e inferior a %1 m (es %2 m).</translation>
     </message>
     <message>
         <source>solver: the pantographs travel %1 m per time step, more than the element length %2 m, so the contact runs past elements between steps; use at most %3 ms.</source>
@@ -4168,6 +4168,10 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>%1: is damaged: %2 has a malformed %3 (not a JSON %4).</source>
         <translation>%1: está dañado: %2 tiene un %3 mal formado (no es un %4 JSON).</translation>
+    </message>
+    <message>
+        <source>%1: is damaged: %2 breaks the catalogue&apos;s rule %3.</source>
+        <translation>%1: está dañado: %2 incumple la regla del catálogo %3.</translation>
     </message>
     <message>
         <source>%1: is damaged: a %2 refers to a missing %3.</source>
