@@ -137,7 +137,7 @@ TEST_CASE("a study named ../../x without --out writes inside ./out", "[reliabili
     INFO(created.join(", ").toStdString());
     REQUIRE(!created.isEmpty());
     for (const QString& e : created)
-        CHECK(e.startsWith("a/b/work/out/"));
+        CHECK((e == "a/b/work/out" || e.startsWith("a/b/work/out/")));
     CHECK(QFileInfo(QDir(work).filePath("out/-..-x-newline")).isDir());
 }
 
