@@ -187,7 +187,8 @@ TEST_CASE("bad stitch wires are refused naming the support and the limit", "[cor
     };
     CHECK(has("catenary 1, support 1, stitch wire: a stitch wire needs a span on both sides"));
     CHECK(has("catenary 1, support 2, stitch wire: length 130 m puts a clamp beyond"));
-    CHECK(has("catenary 1, support 3, stitch wire: tension must be positive and below 1e+06 N (got 0 N"));
+    CHECK(has(
+        "catenary 1, support 3, stitch wire: tension must be positive and below 1e+06 N (got 0 N"));
     CHECK(
         has("catenary 1, support 3, stitch dropper 2: position 9.5 m (from the support) must "
             "lie strictly between the clamps at ±9 m."));
