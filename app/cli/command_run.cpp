@@ -60,15 +60,22 @@ int commandRun(int argc, char** argv) {
         const auto x = s.find('x');
         if (x == std::string::npos)
             throw UsageError("--video-size must be WIDTHxHEIGHT, e.g. 1280x720");
-        video.width = parseWholeNumber(s.substr(0, x), "--video-size", 64, 16384);
-        video.height = parseWholeNumber(s.substr(x + 1), "--video-size", 64, 16384);
-        if (video.width < 64 || video.height < 64 || video.width % 2 || video.height % 2)
-            throw InputError("--video-size: width and height must be even numbers of at least 64.");
+        const double w = parseNumber(s.substr(0, x), "--video-size");
+        const double h = parseNumber(s.substr(x + 1), "--video-size");
+        // Range first, then the conversion (1e30 never wraps).
+        if (!(w >= 64 && w <= 16384 && h >= 64 && h <= 16384) || w != std::floor(w) ||
+            h != std::floor(h) || static_cast<int>(w) % 2 || static_cast<int>(h) % 2)
+            throw InputError(
+                "--video-size: width and height must be even numbers of at least 64 (and at most "
+                "16384).");
+        video.width = static_cast<int>(w);
+        video.height = static_cast<int>(h);
     }
     if (a.has("--fps")) {
-        video.fps = parseWholeNumber(a.option("--fps"), "--fps", 1, 120);
-        if (video.fps < 1 || video.fps > 120)
+        const double fps = parseNumber(a.option("--fps"), "--fps");
+        if (!(fps >= 1 && fps <= 120) || fps != std::floor(fps))
             throw InputError("--fps: must be within 1…120.");
+        video.fps = static_cast<int>(fps);
     }
     if (a.has("--exaggeration")) {
         video.animation.exaggeration = parseNumber(a.option("--exaggeration"), "--exaggeration");

@@ -378,7 +378,7 @@ using LaneFn = void (*)(const LaneSolveArgs&);
 
 CATENARIA_LANE_VARIANT(4Baseline, , Vec2, 4)
 CATENARIA_LANE_VARIANT(8Baseline, , Vec2, 8)
-#if defined(__GNUC__) && defined(__x86_64__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)  // clang (fuzz build): baseline
 #define CATENARIA_V3 __attribute__((target("arch=x86-64-v3")))
 #define CATENARIA_V4 __attribute__((target("arch=x86-64-v4")))
 CATENARIA_LANE_VARIANT(4Avx2, CATENARIA_V3, Vec4, 4)

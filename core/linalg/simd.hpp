@@ -18,7 +18,8 @@
 
 namespace catenaria::linalg {
 
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    !defined(__SANITIZE_ADDRESS__)
 #define CATENARIA_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
 #define CATENARIA_SIMD_CLONES
@@ -30,7 +31,7 @@ enum class SimdLevel { Baseline, Avx2, Avx512 };
 
 // The highest level this CPU (and its operating system) supports.
 inline SimdLevel cpuSimdLevel() {
-#if defined(__GNUC__) && defined(__x86_64__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)  // clang (fuzz build): baseline
     __builtin_cpu_init();
     if (__builtin_cpu_supports("x86-64-v4"))
         return SimdLevel::Avx512;

@@ -262,7 +262,9 @@ TEST_CASE("study path indices and command-line numbers are parsed strictly",
         {{"study-task", tmp.path(), "--index", " 1"}, "--index must be a decimal number"},
         {{"study", "en50318-speed-sweep", "--jobs", "4294967297"},
          "--jobs must be a whole number within"},
-        {{"run", "--case", "en50318-2002-250", "--fps", "1e10"}, "--fps must be a whole number"},
+        {{"run", "--case", "en50318-2002-250", "--fps", "1e10"}, "--fps: must be within 1…120."},
+        {{"run", "--case", "en50318-2002-250", "--video-size", "1e30x720"},
+         "--video-size: width and height must be even numbers"},
     };
     for (const auto& a : args) {
         INFO(a.args.join(' ').toStdString());
