@@ -13,18 +13,16 @@ typedef double Vec8 __attribute__((vector_size(64), aligned(8)));
 #define CATENARIA_AT(V, ptr) (*reinterpret_cast<V*>(ptr))
 #define CATENARIA_CAT(V, ptr) (*reinterpret_cast<const V*>(ptr))
 
-typedef long long Mask4 __attribute__((vector_size(32)));
-
 // 4×4 transpose: rows v[0 … 3] in, columns out (its own inverse).
 [[gnu::always_inline]] inline void transpose4(Vec4* v) {
-    const Vec4 t0 = __builtin_shuffle(v[0], v[1], Mask4{0, 4, 2, 6});
-    const Vec4 t1 = __builtin_shuffle(v[0], v[1], Mask4{1, 5, 3, 7});
-    const Vec4 t2 = __builtin_shuffle(v[2], v[3], Mask4{0, 4, 2, 6});
-    const Vec4 t3 = __builtin_shuffle(v[2], v[3], Mask4{1, 5, 3, 7});
-    v[0] = __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5});
-    v[1] = __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5});
-    v[2] = __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7});
-    v[3] = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
+    const Vec4 t0 = __builtin_shufflevector(v[0], v[1], 0, 4, 2, 6);
+    const Vec4 t1 = __builtin_shufflevector(v[0], v[1], 1, 5, 3, 7);
+    const Vec4 t2 = __builtin_shufflevector(v[2], v[3], 0, 4, 2, 6);
+    const Vec4 t3 = __builtin_shufflevector(v[2], v[3], 1, 5, 3, 7);
+    v[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+    v[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+    v[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+    v[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
 }
 
 template <int P>
