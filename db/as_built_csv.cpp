@@ -120,7 +120,9 @@ CutLengthsFile readCutLengths(const QString& path) {
                           .arg(name);
         return out;
     }
-    for (const auto& [line, cells] : t.rows) {
+    for (const auto& row : t.rows) {
+        const int line = row.first;  // not a structured binding: lambdas below use it (clang-14)
+        const QStringList& cells = row.second;
         if (out.errors.size() >= kMaxErrors)
             break;
         auto fail = [&](const QString& why) {
@@ -243,7 +245,9 @@ HeightProfileFile readHeightProfile(const QString& path) {
         return out;
     }
     std::map<int, double> last;
-    for (const auto& [line, cells] : t.rows) {
+    for (const auto& row : t.rows) {
+        const int line = row.first;  // not a structured binding: lambdas below use it (clang-14)
+        const QStringList& cells = row.second;
         if (out.errors.size() >= kMaxErrors)
             break;
         auto fail = [&](const QString& why) {
