@@ -1,5 +1,6 @@
 #include "study/study_plan.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -53,8 +54,10 @@ std::vector<double> rangeValues(double from, double to, double step) {
     if (!(step != 0.0) || !std::isfinite(from) || !std::isfinite(to) || !std::isfinite(step) ||
         (to - from) / step < -1e-9)
         return v;
-    const double n = std::floor((to - from) / step + 1e-9);
-    for (long k = 0; k <= static_cast<long>(n) && k < kMaxRuns; ++k)
+    // At most kMaxRuns + 1 values (so that a longer range is refused for its run count), the
+    // count bounded before the conversion (a range to 1e62 found by fuzz_study).
+    const double n = std::min(std::floor((to - from) / step + 1e-9), double(kMaxRuns));
+    for (long k = 0; k <= static_cast<long>(n); ++k)
         v.push_back(from + static_cast<double>(k) * step);
     return v;
 }

@@ -16,6 +16,7 @@
 #include "db/safe_name.hpp"
 #include "model/validation.hpp"
 #include "reliability/reliability_support.hpp"
+#include "study/study_plan.hpp"
 
 using namespace catenaria;
 using namespace reliability;
@@ -388,4 +389,41 @@ TEST_CASE("catalogue import refuses the bad case files that run refuses",
     // Nothing of them was stored: the catalogue holds its seeded cases only.
     const CliResult cases = runCli({"catalogue", "list", "--db", dbFile, "--table", "cases"});
     CHECK(!cases.out.contains("reliability-base"));
+}
+
+TEST_CASE("fuzz regressions: inputs the fuzzers found are refused without undefined behaviour",
+          "[reliability][fuzz]") {
+    // fuzz_study: a range "to" 1e62 converted the value count to long (UBSan: outside the range
+    // of long). The count is bounded first; one value over the run limit, so it is refused.
+    const auto v = study::rangeValues(200.0, 1e62, 20.0);
+    CHECK(v.size() == static_cast<std::size_t>(study::kMaxRuns) + 1);
+    QDir dir(QString(CATENARIA_SOURCE_DIR) + "/tests/reliability/fuzz_regressions/study");
+    const QStringList files = dir.entryList(QDir::Files);
+    REQUIRE(!files.isEmpty());
+    QTemporaryDir tmp;
+    for (const QString& f : files) {
+        INFO(f.toStdString());
+        const QString out = QDir(tmp.path()).filePath(f + ".out");
+        const CliResult r = runCli({"study", dir.filePath(f), "--out", out});
+        INFO(r.err.toStdString());
+        CHECK(!r.crashed);
+        CHECK(r.exitCode == 2);
+        CHECK(!QFileInfo::exists(out));
+    }
+    // And a valid study with such a range is refused for its run count.
+    const QJsonObject study{
+        {"format", "catenaria-study"},
+        {"format_version", 1},
+        {"name", "huge-range"},
+        {"base_case", "en50318-2002-250"},
+        {"parameters",
+         QJsonArray{QJsonObject{
+             {"path", "operation.speed_kmh"}, {"from", 200}, {"to", 1e62}, {"step", 20}}}},
+        {"statistics", QJsonArray{"mean_N"}}};
+    const QString file = QDir(tmp.path()).filePath("huge.json");
+    writeJson(file, study);
+    const CliResult r = runCli({"study", file, "--out", QDir(tmp.path()).filePath("huge.out")});
+    INFO(r.err.toStdString());
+    CHECK(r.exitCode == 2);
+    CHECK(r.err.contains("more than the limit of 100000"));
 }
