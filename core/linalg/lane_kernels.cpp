@@ -13,18 +13,16 @@ typedef double Vec8 __attribute__((vector_size(64), aligned(8)));
 #define CATENARIA_AT(V, ptr) (*reinterpret_cast<V*>(ptr))
 #define CATENARIA_CAT(V, ptr) (*reinterpret_cast<const V*>(ptr))
 
-typedef long long Mask4 __attribute__((vector_size(32)));
-
 // 4×4 transpose: rows v[0 … 3] in, columns out (its own inverse).
 [[gnu::always_inline]] inline void transpose4(Vec4* v) {
-    const Vec4 t0 = __builtin_shuffle(v[0], v[1], Mask4{0, 4, 2, 6});
-    const Vec4 t1 = __builtin_shuffle(v[0], v[1], Mask4{1, 5, 3, 7});
-    const Vec4 t2 = __builtin_shuffle(v[2], v[3], Mask4{0, 4, 2, 6});
-    const Vec4 t3 = __builtin_shuffle(v[2], v[3], Mask4{1, 5, 3, 7});
-    v[0] = __builtin_shuffle(t0, t2, Mask4{0, 1, 4, 5});
-    v[1] = __builtin_shuffle(t1, t3, Mask4{0, 1, 4, 5});
-    v[2] = __builtin_shuffle(t0, t2, Mask4{2, 3, 6, 7});
-    v[3] = __builtin_shuffle(t1, t3, Mask4{2, 3, 6, 7});
+    const Vec4 t0 = __builtin_shufflevector(v[0], v[1], 0, 4, 2, 6);
+    const Vec4 t1 = __builtin_shufflevector(v[0], v[1], 1, 5, 3, 7);
+    const Vec4 t2 = __builtin_shufflevector(v[2], v[3], 0, 4, 2, 6);
+    const Vec4 t3 = __builtin_shufflevector(v[2], v[3], 1, 5, 3, 7);
+    v[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+    v[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+    v[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+    v[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
 }
 
 template <int P>
@@ -378,7 +376,7 @@ using LaneFn = void (*)(const LaneSolveArgs&);
 
 CATENARIA_LANE_VARIANT(4Baseline, , Vec2, 4)
 CATENARIA_LANE_VARIANT(8Baseline, , Vec2, 8)
-#if defined(__GNUC__) && defined(__x86_64__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)  // clang (fuzz build): baseline
 #define CATENARIA_V3 __attribute__((target("arch=x86-64-v3")))
 #define CATENARIA_V4 __attribute__((target("arch=x86-64-v4")))
 CATENARIA_LANE_VARIANT(4Avx2, CATENARIA_V3, Vec4, 4)

@@ -674,6 +674,14 @@
         <translation>%1 se barre dos veces.</translation>
     </message>
     <message>
+        <source>%1 last support: %2 stitch droppers are more than the limit of %3 per stitch wire.</source>
+        <translation>%1, último apoyo: %2 péndolas de la Y superan el límite de %3 por péndola en Y.</translation>
+    </message>
+    <message>
+        <source>%1 start support: %2 stitch droppers are more than the limit of %3 per stitch wire.</source>
+        <translation>%1, apoyo inicial: %2 péndolas de la Y superan el límite de %3 por péndola en Y.</translation>
+    </message>
+    <message>
         <source>%1%2&quot; must be within 0…1 m.</source>
         <translation>%1%2" debe estar entre 0 y 1 m.</translation>
     </message>
@@ -690,8 +698,20 @@
         <translation>%1, rigidez %2: no puede ser negativa.</translation>
     </message>
     <message>
+        <source>%1: %2 droppers are more than the limit of %3 per span.</source>
+        <translation>%1: %2 péndolas superan el límite de %3 por vano.</translation>
+    </message>
+    <message>
+        <source>%1: %2 more spans are over the limits of droppers.</source>
+        <translation>%1: %2 vanos más superan los límites de péndolas.</translation>
+    </message>
+    <message>
         <source>%1: %2 must not be negative.</source>
         <translation>%1: %2 no puede ser negativo.</translation>
+    </message>
+    <message>
+        <source>%1: %2 spans are more than the limit of %3.</source>
+        <translation>%1: %2 vanos superan el límite de %3.</translation>
     </message>
     <message>
         <source>%1: Rayleigh α must not be negative.</source>
@@ -858,12 +878,12 @@
         <translation>%1: la rigidez del brazo de atirantado no puede ser negativa (es %2 N/m).</translation>
     </message>
     <message>
-        <source>%1: tension must be positive (got %2 N; typically 2–4 kN).</source>
-        <translation>%1: la tensión debe ser positiva (es %2 N; lo habitual, 2–4 kN).</translation>
-    </message>
-    <message>
         <source>%1: tension must be positive and below %2 N (got %3 N).</source>
         <translation>%1: la tensión debe ser positiva y menor que %2 N (es %3 N).</translation>
+    </message>
+    <message>
+        <source>%1: tension must be positive and below 1e+06 N (got %2 N; typically 2–4 kN).</source>
+        <translation>%1: la tensión debe ser positiva e inferior a 1e+06 N (es %2 N; normalmente 2–4 kN).</translation>
     </message>
     <message>
         <source>%1: the aerodynamic force acts on a mass that does not exist.</source>
@@ -1082,6 +1102,10 @@
         <translation>pantógrafo %1, rigidez %2: debe ser positiva para la fuerza estática a la altura de trabajo.</translation>
     </message>
     <message>
+        <source>pantograph %1: %2 masses are more than the limit of %3.</source>
+        <translation>pantógrafo %1: %2 masas superan el límite de %3.</translation>
+    </message>
+    <message>
         <source>pantograph %1: a line of two catenaries needs two contact elements on the head (one per contact wire, eq. 16).</source>
         <translation>pantógrafo %1: una línea de dos catenarias necesita dos elementos de contacto en el cabezal (uno por hilo de contacto, ec. 16).</translation>
     </message>
@@ -1138,8 +1162,8 @@
         <translation>cálculo: el intervalo de salida no puede ser negativo (es %1 s).</translation>
     </message>
     <message>
-        <source>solver: penalty contact stiffness must be positive (got %1 N/m).</source>
-        <translation>cálculo: la rigidez de contacto por penalización debe ser positiva (es %1 N/m).</translation>
+        <source>solver: penalty contact stiffness must be within [%1, %2] N/m (got %3 N/m).</source>
+        <translation>cálculo: la rigidez de contacto por penalización debe estar en [%1, %2] N/m (es %3 N/m).</translation>
     </message>
     <message>
         <source>solver: snapshot rate must not be negative (got %1 1/s).</source>
@@ -1158,12 +1182,12 @@
         <translation>cálculo: la atenuación de la ventana móvil ("attenuation", la fracción de amplitud que conserva una onda reflejada) debe estar en (0, 1) (es %1).</translation>
     </message>
     <message>
-        <source>solver: the moving window&apos;s length ahead of the leading pantograph (&quot;ahead_m&quot;) must be 0 for the wave rule or positive (got %1 m).</source>
-        <translation>cálculo: la longitud de la ventana móvil por delante del primer pantógrafo ("ahead_m") debe ser 0 para la regla de ondas o positiva (es %1 m).</translation>
+        <source>solver: the moving window&apos;s length ahead of the leading pantograph (&quot;ahead_m&quot;) must be 0 for the wave rule or positive and below %1 m (got %2 m).</source>
+        <translation>cálculo: la longitud de la ventana móvil por delante del primer pantógrafo ("ahead_m") debe ser 0 para la regla de ondas o positiva e inferior a %1 m (es %2 m).</translation>
     </message>
     <message>
-        <source>solver: the moving window&apos;s length behind the last pantograph (&quot;behind_m&quot;) must be 0 for the wave rule or positive (got %1 m).</source>
-        <translation>cálculo: la longitud de la ventana móvil por detrás del último pantógrafo ("behind_m") debe ser 0 para la regla de ondas o positiva (es %1 m).</translation>
+        <source>solver: the moving window&apos;s length behind the last pantograph (&quot;behind_m&quot;) must be 0 for the wave rule or positive and below %1 m (got %2 m).</source>
+        <translation>cálculo: la longitud de la ventana móvil por detrás del último pantógrafo ("behind_m") debe ser 0 para la regla de ondas o positiva e inferior a %1 m (es %2 m).</translation>
     </message>
     <message>
         <source>solver: the pantographs travel %1 m per time step, more than the element length %2 m, so the contact runs past elements between steps; use at most %3 ms.</source>
@@ -1252,6 +1276,10 @@
     <message>
         <source>train: the case has no pantograph.</source>
         <translation>tren: el caso no tiene ningún pantógrafo.</translation>
+    </message>
+    <message>
+        <source>… and %1 more problems.</source>
+        <translation>… y %1 problemas más.</translation>
     </message>
     <message numerus="yes">
         <source> (and %n more problem(s))</source>
@@ -4088,6 +4116,10 @@ sus resultados aparecerán aquí.</translation>
         <translation>la copia de seguridad necesita un nombre de fichero.</translation>
     </message>
     <message>
+        <source>%1 is a symbolic link; choose a plain file for the backup.</source>
+        <translation>%1 es un enlace simbólico; elija un fichero normal para la copia de seguridad.</translation>
+    </message>
+    <message>
         <source>%1 exists already; choose a new file for the backup.</source>
         <translation>%1 ya existe; elija un fichero nuevo para la copia de seguridad.</translation>
     </message>
@@ -4226,6 +4258,10 @@ sus resultados aparecerán aquí.</translation>
     <message>
         <source>%1: is damaged: %2 has a malformed %3 (not a JSON %4).</source>
         <translation>%1: está dañado: %2 tiene un %3 mal formado (no es un %4 JSON).</translation>
+    </message>
+    <message>
+        <source>%1: is damaged: %2 breaks the catalogue&apos;s rule %3.</source>
+        <translation>%1: está dañado: %2 incumple la regla del catálogo %3.</translation>
     </message>
     <message>
         <source>%1: is damaged: a %2 refers to a missing %3.</source>
