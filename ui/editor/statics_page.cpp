@@ -553,8 +553,9 @@ void StaticsPage::plotDeviation(const StaticsReport& r) {
     }
     m_deviation->rescaleAxes();
     const QCPRange yr = m_deviation->yAxis->range();
-    const double half = std::max(1.0, 0.6 * std::max(std::abs(yr.lower), std::abs(yr.upper)));
-    m_deviation->yAxis->setRange(-half, 1.6 * half);
+    // Symmetric about zero with the farthest point inside, room above for the legend.
+    const double half = std::max(1.0, 1.15 * std::max(std::abs(yr.lower), std::abs(yr.upper)));
+    m_deviation->yAxis->setRange(-half, 1.8 * half);
 }
 
 void StaticsPage::updateActions() {
