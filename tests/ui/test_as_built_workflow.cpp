@@ -63,11 +63,7 @@ QString clickWithFile(QPushButton* button, const QString& path, const QString& s
     QString warning;
     const auto chooser = test::onNextModal<QFileDialog>(
         [&](QFileDialog& d) {
-            // Typed into the name field as a user does (selectFile leaves a field that has
-            // the focus as it is).
-            auto* name = d.findChild<QLineEdit*>("fileNameEdit");
-            REQUIRE(name);
-            name->setText(path);
+            test::typeFileName(d, path);
             static_cast<QDialog&>(d).accept();
         },
         &dialog);

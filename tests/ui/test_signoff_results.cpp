@@ -149,7 +149,7 @@ void answerFileDialog(const std::function<void()>& open, const QString& path) {
             return;
         timer.stop();
         seen = true;
-        d->selectFile(path);
+        test::typeFileName(*d, path);
         static_cast<QDialog*>(d)->accept();
     });
     timer.start();

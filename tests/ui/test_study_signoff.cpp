@@ -19,6 +19,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -41,13 +42,13 @@ namespace {
 
 using test::child;
 
-bool waitForStudy(ui::StudyPage& page, int timeoutMs = 600000) {
-    if (!page.busy())
-        return true;
-    QEventLoop loop;
-    QObject::connect(&page, &ui::StudyPage::studyFinished, &loop, &QEventLoop::quit);
-    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
-    loop.exec();
+// Clicks Run study and waits for that study to finish (its studyFinished signal: a study may
+// start after the click returns, so the page's busy() alone cannot tell).
+bool runStudyAndWait(ui::MainWindow& w, ui::StudyPage& page, int timeoutMs = 300000) {
+    QSignalSpy finished(&page, &ui::StudyPage::studyFinished);
+    test::child<QPushButton>(w, "runStudy")->click();
+    if (finished.count() == 0 && !finished.wait(timeoutMs))
+        return false;
     return !page.busy();
 }
 
@@ -117,8 +118,7 @@ TEST_CASE(
     child<QDoubleSpinBox>(w, "studyFrom")->setValue(200);
     child<QDoubleSpinBox>(w, "studyTo")->setValue(440);
     child<QDoubleSpinBox>(w, "studyStep")->setValue(120);
-    child<QPushButton>(w, "runStudy")->click();
-    REQUIRE(waitForStudy(*page));
+    REQUIRE(runStudyAndWait(w, *page));
     INFO(page->status().toStdString());
     INFO(page->summary().toStdString());
     REQUIRE(page->runs().size() == 3);
@@ -236,13 +236,13 @@ TEST_CASE(
     child<QSpinBox>(w, "studySamples")->setValue(8);
     child<QDoubleSpinBox>(w, "dropperLengthSigma")->setValue(2.0);
     child<QDoubleSpinBox>(w, "irregularityRms")->setValue(5.0);
-    child<QPushButton>(w, "runStudy")->click();
-    REQUIRE(waitForStudy(*page));
+    REQUIRE(runStudyAndWait(w, *page));
     REQUIRE(page->runs().size() == 8);
     int done = 0, failed = 0;
     for (const auto& r : page->runs()) {
         done += r.ok ? 1 : 0;
         failed += r.ok ? 0 : 1;
+        INFO("run " << r.index + 1 << ": " << r.error.toStdString());
         if (!r.ok)
             CHECK(page->summary().contains(
                 QStringLiteral("run %1: %2").arg(r.index + 1).arg(r.error)));

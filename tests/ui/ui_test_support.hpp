@@ -4,6 +4,8 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QFileDialog>
+#include <QLineEdit>
 #include <QThread>
 #include <QTimer>
 #include <QWidget>
@@ -30,6 +32,16 @@ inline QString saveScreenshot(QWidget& w, const QString& name) {
     const QString path = QString(CATENARIA_SCREENSHOT_DIR) + "/" + name + ".png";
     w.grab().save(path);
     return path;
+}
+
+// Chooses `path` in a shown file dialog as a user does, by typing it into the name field:
+// QFileDialog::selectFile leaves that field as it is while it has the focus (a save dialog
+// would then write its proposed name), so the field is written directly when there is one.
+inline void typeFileName(QFileDialog& d, const QString& path) {
+    if (auto* name = d.findChild<QLineEdit*>("fileNameEdit"))
+        name->setText(path);
+    else
+        d.selectFile(path);
 }
 
 // Runs `handle` on the next modal dialog of type D that opens while the returned timer lives

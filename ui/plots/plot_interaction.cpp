@@ -97,6 +97,7 @@ PlotInteraction::PlotInteraction(QCustomPlot* plot) : QObject(plot), m_plot(plot
            "right-click: export, axis ranges, series; click a legend entry to "
            "show or hide its series."));
     connect(plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { resetView(); });
+    connect(plot, &QCustomPlot::afterLayout, this, &PlotInteraction::shrinkLegendToItsCell);
     connect(plot, &QCustomPlot::mouseMove, this,
             [this](QMouseEvent* e) { crosshairAt(e->position()); });
     connect(plot, &QCustomPlot::customContextMenuRequested, this, &PlotInteraction::showMenu);
@@ -109,6 +110,19 @@ PlotInteraction::PlotInteraction(QCustomPlot* plot) : QObject(plot), m_plot(plot
                     if (m_plot->plottable(i) == li->plottable())
                         setSeriesVisible(i, !li->plottable()->visible());
             });
+}
+
+void PlotInteraction::shrinkLegendToItsCell() {
+    // After the layout the legend's cell is known: a legend wider than it (its columns would be
+    // squeezed and their texts cut) takes one column fewer, and the plot is drawn again.
+    QCPLegend* legend = m_plot->legend;
+    if (!legend || !legend->visible() || legend->itemCount() == 0 || legend->wrap() <= 1)
+        return;
+    if (legend->outerRect().width() + 1 >= legend->minimumOuterSizeHint().width())
+        return;
+    legend->setWrap(legend->wrap() - 1);
+    legend->setFillOrder(legend->fillOrder(), true);
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 QCPAxisRect* PlotInteraction::mainRect() const {
@@ -386,10 +400,34 @@ void fitLegendColumns(QCustomPlot& plot, int width) {
     QCPLegend* legend = plot.legend;
     if (!legend || !legend->visible() || width <= 0 || legend->itemCount() == 0)
         return;
+    // The legend gets its layout cell's width, not the plot's: what lies beside it (a colour
+    // scale, the axes' margins for a legend inside the axis rect), as last laid out, comes off
+    // the width offered.
+    int margins = 0;
+    QCPLayoutGrid* grid = plot.plotLayout();
+    int column = -1;
+    for (int r = 0; r < grid->rowCount() && column < 0; ++r)
+        for (int c = 0; c < grid->columnCount(); ++c)
+            if (grid->element(r, c) == legend)
+                column = c;
+    if (column >= 0) {
+        // The other columns take at least their widest element's minimum (a colour scale).
+        for (int c = 0; c < grid->columnCount(); ++c) {
+            if (c == column)
+                continue;
+            int widest = 0;
+            for (int r = 0; r < grid->rowCount(); ++r)
+                if (QCPLayoutElement* e = grid->element(r, c))
+                    widest = std::max(widest, e->minimumOuterSizeHint().width());
+            margins += widest + grid->columnSpacing();
+        }
+    } else if (plot.axisRect() && plot.axisRect()->width() > 0) {
+        margins = std::max(0, plot.width() - plot.axisRect()->width());  // inside the axis rect
+    }
     for (int wrap = 3; wrap >= 1; --wrap) {
         legend->setWrap(wrap);
         legend->setFillOrder(legend->fillOrder(), true);
-        if (wrap == 1 || legend->minimumOuterSizeHint().width() <= width - 16)
+        if (wrap == 1 || legend->minimumOuterSizeHint().width() <= width - margins - 16)
             break;
     }
 }

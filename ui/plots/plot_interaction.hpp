@@ -72,6 +72,7 @@ class PlotInteraction : public QObject {
     bool eventFilter(QObject* watched, QEvent* event) override;
 
   private:
+    void shrinkLegendToItsCell();
     explicit PlotInteraction(QCustomPlot* plot);
     struct RectLimits {
         QCPAxisRect* rect = nullptr;
