@@ -178,7 +178,7 @@ TEST_CASE("as built: schedule out, measured lengths in (a bad row refused), devi
     auto* droppers = child<QTableWidget>(w, "dropperTable");
     REQUIRE(droppers->rowCount() == 9);
     CHECK(droppers->item(4, 4)->text().toDouble() ==
-          Approx(*built.catenaries[0].spans[4].droppers[4].cutLength).margin(1e-9));
+          Approx(*built.catenaries[0].spans[4].droppers[4].cutLength).margin(5e-5));
     CHECK(droppers->horizontalHeaderItem(4)->text().contains("as cut"));
     shotOfTheEditor(w, "asbuilt_dropper_table");
 

@@ -191,7 +191,7 @@ void DropperEditor::fill() {
             QString::number(d.position), QString(),
             d.contactHeight ? QString::number(*d.contactHeight) : QString(),
             d.presag ? QString::number(*d.presag * 1e3) : QString(),
-            d.cutLength ? QString::number(*d.cutLength, 'g', 12) : QString()};
+            d.cutLength ? QString::number(*d.cutLength, 'f', 4) : QString()};  // to 0.1 mm
         for (int c = 0; c < ColumnCount; ++c) {
             if (c == Type || m_inputProblems.count({r, c}))
                 continue;
