@@ -28,6 +28,7 @@
 
 #include "db/as_built_csv.hpp"
 #include "find_child.hpp"
+#include "main_window_input.hpp"
 #include "ui/editor/case_editor.hpp"
 #include "ui/editor/statics_page.hpp"
 #include "ui/main_window.hpp"
@@ -38,15 +39,10 @@
 
 using namespace catenaria;
 using test::child;
+using test::shotOfTheEditor;
+using test::showTab;
 
 namespace {
-
-void showTab(ui::MainWindow& w, const QString& title) {
-    const int i = test::tabIndex(w.editor()->tabs(), title);
-    REQUIRE(i >= 0);
-    w.editor()->tabs()->setCurrentIndex(i);
-    QApplication::processEvents();
-}
 
 void computeStatics(ui::MainWindow& w) {
     auto* statics = w.editor()->staticsPage();
@@ -85,14 +81,6 @@ void writeText(const QString& path, const QString& text) {
     QFile f(path);
     REQUIRE(f.open(QIODevice::WriteOnly | QIODevice::Text));
     QTextStream(&f) << text;
-}
-
-void shotOfTheEditor(ui::MainWindow& w, const QString& name) {
-    w.resultsDock()->hide();
-    QApplication::processEvents();
-    test::saveScreenshot(w, name);
-    w.resultsDock()->show();
-    QApplication::processEvents();
 }
 
 }  // namespace

@@ -35,6 +35,7 @@
 
 #include "db/case_json.hpp"
 #include "find_child.hpp"
+#include "main_window_input.hpp"
 #include "ui/editor/case_edit_command.hpp"
 #include "ui/editor/case_editor.hpp"
 #include "ui/editor/evaluation_page.hpp"
@@ -48,6 +49,8 @@
 
 using namespace catenaria;
 using test::child;
+using test::shotOfTheEditor;
+using test::showTab;
 
 namespace {
 
@@ -77,13 +80,6 @@ QAction* menuAction(ui::MainWindow& w, const QString& text) {
                 if (b->text() == text)
                     return b;
     return nullptr;
-}
-
-void showTab(ui::MainWindow& w, const QString& title) {
-    const int i = test::tabIndex(w.editor()->tabs(), title);
-    REQUIRE(i >= 0);
-    w.editor()->tabs()->setCurrentIndex(i);
-    QApplication::processEvents();
 }
 
 // The window shown and active, so that keys reach the focused widget and shortcuts fire.
@@ -131,16 +127,6 @@ void wheel(QWidget* target) {
     QWheelEvent e(at, target->mapToGlobal(at), QPoint(0, 120), QPoint(0, 120), Qt::NoButton,
                   Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(target, &e);
-    QApplication::processEvents();
-}
-
-// A screenshot of the window with the editor over its whole width (the results dock closed
-// for it, then opened again).
-void shotOfTheEditor(ui::MainWindow& w, const QString& name) {
-    w.resultsDock()->hide();
-    QApplication::processEvents();
-    test::saveScreenshot(w, name);
-    w.resultsDock()->show();
     QApplication::processEvents();
 }
 
