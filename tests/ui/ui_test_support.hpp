@@ -6,6 +6,8 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QLineEdit>
+#include <QSettings>
+#include <QTemporaryDir>
 #include <QThread>
 #include <QTimer>
 #include <QWidget>
@@ -21,6 +23,12 @@ inline QApplication& application() {
     static char* argv[] = {name, nullptr};
     if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
+    // Settings of this test process only: ctest runs several ui test processes at once, and a
+    // window's remembered state (the last case it reopens, the layout) written by one must not
+    // be read by another (the user's own settings are not touched either).
+    static QTemporaryDir settings;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings.path());
     // Never destroyed: a static QApplication would be torn down after Qt's own globals (QtSql's
     // connection list), and crash at exit.
     static QApplication* app = new QApplication(argc, argv);
