@@ -13,10 +13,6 @@ namespace {
 
 using fem::Wire;
 
-int upperIndex(const fem::CatenaryMesh& mesh, const fem::MeshDropper& d) {
-    return mesh.fullIndex(d.node, d.stitchSupport >= 0 ? Wire::Stitch : Wire::Messenger, false);
-}
-
 int contactIndex(const fem::MeshDropper& d) {
     return fem::fullIndex(d.node, Wire::Contact, false);
 }
@@ -69,7 +65,7 @@ AsBuiltStatics solveAsBuilt(const fem::CatenaryMesh& mesh, const fem::CatenaryDe
             if (!taut[i])
                 continue;
             const auto& dd = out.design.droppers[i];
-            const int cw = contactIndex(drops[i]), up = upperIndex(mesh, drops[i]);
+            const int cw = contactIndex(drops[i]), up = dropperUpperIndex(mesh, drops[i]);
             t.emplace_back(cw, cw, dd.stiffness);
             t.emplace_back(up, up, dd.stiffness);
             t.emplace_back(cw, up, -dd.stiffness);
@@ -93,7 +89,8 @@ AsBuiltStatics solveAsBuilt(const fem::CatenaryMesh& mesh, const fem::CatenaryDe
                            "check the cut lengths and the line's tensions.");
         std::vector<char> next(drops.size(), 0);
         for (std::size_t i = 0; i < drops.size(); ++i) {
-            const double geometric = y[upperIndex(mesh, drops[i])] - y[contactIndex(drops[i])];
+            const double geometric =
+                y[dropperUpperIndex(mesh, drops[i])] - y[contactIndex(drops[i])];
             next[i] = geometric > out.design.droppers[i].length ? 1 : 0;
         }
         out.check.activeSetRounds = round;
@@ -123,7 +120,7 @@ AsBuiltStatics solveAsBuilt(const fem::CatenaryMesh& mesh, const fem::CatenaryDe
     out.check.asBuilt = true;
     for (std::size_t i = 0; i < drops.size(); ++i) {
         auto& dd = out.design.droppers[i];
-        dd.geometricLength = y[upperIndex(mesh, drops[i])] - y[contactIndex(drops[i])];
+        dd.geometricLength = y[dropperUpperIndex(mesh, drops[i])] - y[contactIndex(drops[i])];
         dd.preload = taut[i] ? dd.stiffness * (dd.geometricLength - dd.length) : 0.0;
         dd.slack = taut[i] ? 0.0 : dd.length - dd.geometricLength;
         if (!taut[i]) {

@@ -74,12 +74,11 @@ std::string fmt(double v, int prec = 3) {
     return s.str();
 }
 
-// Full index of the DOF a dropper hangs from: the messenger's, or its stitch wire's.
-int upperIndex(const fem::CatenaryMesh& mesh, const fem::MeshDropper& d) {
+}  // namespace
+
+int dropperUpperIndex(const fem::CatenaryMesh& mesh, const fem::MeshDropper& d) {
     return mesh.fullIndex(d.node, d.stitchSupport >= 0 ? Wire::Stitch : Wire::Messenger, false);
 }
-
-}  // namespace
 
 std::string dropperName(const std::string& where, const fem::MeshDropper& d) {
     if (d.stitchSupport >= 0)
@@ -173,7 +172,7 @@ fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::str
             while (cwPrescribed[pi] != fullIndex(drops[i].node, Wire::Contact, false))
                 ++pi;
             design.droppers[i].preload = cwReact[static_cast<int>(pi)];
-            mwm.fullLoad[upperIndex(mesh, drops[i])] -= design.droppers[i].preload;
+            mwm.fullLoad[dropperUpperIndex(mesh, drops[i])] -= design.droppers[i].preload;
         }
         mwState = mwSolver.solve(mwm.fullLoad, mwValues, &mwReact);
         // 3. Lengths.
@@ -196,8 +195,8 @@ fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::str
                                  fmt(dd.preload, 1) +
                                  " N) to hold the contact wire at its designed height; check "
                                  "the pre-sag and the dropper positions.");
-            dd.geometricLength =
-                mwState[upperIndex(mesh, d)] - cwState[fullIndex(d.node, Wire::Contact, false)];
+            dd.geometricLength = mwState[dropperUpperIndex(mesh, d)] -
+                                 cwState[fullIndex(d.node, Wire::Contact, false)];
             if (!std::isfinite(dd.geometricLength))
                 throw notFinite();
             if (!(dd.geometricLength > 0.05))

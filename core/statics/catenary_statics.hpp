@@ -53,6 +53,9 @@ enum class DesignRule {
 fem::CatenaryDesign designCatenary(const fem::CatenaryMesh& mesh, const std::string& where,
                                    DesignRule rule = DesignRule::TensionOnly);
 
+// Full index of the DOF a dropper hangs from: the messenger's, or its stitch wire's.
+int dropperUpperIndex(const fem::CatenaryMesh& mesh, const fem::MeshDropper& d);
+
 // Name of a dropper for messages: "catenary 1, span 3, dropper 4" or
 // "catenary 1, support 5, stitch dropper 2".
 std::string dropperName(const std::string& where, const fem::MeshDropper& d);

@@ -4,14 +4,7 @@
 # bundled as-built Monte Carlo runs with no failed sample and reports slack droppers per sample.
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
-function(run_cli expected_rc out_var)
-  execute_process(COMMAND ${CLI} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  WORKING_DIRECTORY ${WORK_DIR})
-  if(NOT rc EQUAL ${expected_rc})
-    message(FATAL_ERROR "catenaria-cli ${ARGN}: exit ${rc}, expected ${expected_rc}\n${out}\n${err}")
-  endif()
-  set(${out_var} "${out}${err}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/study_support.cmake)  # run_cli
 
 run_cli(0 out statics --case en50318-2002-250 --schedule ${WORK_DIR}/s.csv)
 file(STRINGS ${WORK_DIR}/s.csv lines)
